@@ -1,0 +1,55 @@
+cmake_minimum_required(VERSION 3.14...3.25)
+project(CGAL_Feature_lines LANGUAGES CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
+# include(CTest) must precede find_package(CGAL): CGAL declares BUILD_TESTING OFF otherwise.
+include(CTest)
+find_package(CGAL 5.5 REQUIRED)
+find_package(Eigen3 3.3 REQUIRED)
+include(CGAL_Eigen3_support)
+if(NOT TARGET CGAL::Eigen3_support)
+  message(FATAL_ERROR "CGAL Feature Lines needs Eigen 3.3 or later (Debian: libeigen3-dev)")
+endif()
+option(FEATURE_LINES_WITH_TBB "Use TBB for parallel loops when it is found" ON)
+if(FEATURE_LINES_WITH_TBB)
+  find_package(TBB QUIET)
+  include(CGAL_TBB_support)
+endif()
+
+add_library(CGAL_Feature_lines INTERFACE)
+add_library(CGAL::Feature_lines ALIAS CGAL_Feature_lines)
+target_include_directories(CGAL_Feature_lines INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
+target_compile_features(CGAL_Feature_lines INTERFACE cxx_std_17)
+target_link_libraries(CGAL_Feature_lines INTERFACE CGAL::CGAL CGAL::Eigen3_support)
+if(TARGET CGAL::TBB_support)
+  target_link_libraries(CGAL_Feature_lines INTERFACE CGAL::TBB_support)
+endif()
+
+option(FEATURE_LINES_SANITIZE "Build tests with AddressSanitizer and UBSan" OFF)
+if(FEATURE_LINES_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# CGAL's data set (Debian: libcgal-demo, data.tar.gz) for tests and examples on real meshes.
+set(FEATURE_LINES_DATA_DIR "" CACHE PATH "Folder holding CGAL's data set (with meshes/fandisk.off)")
+
+add_subdirectory(examples/Feature_lines)
+if(BUILD_TESTING)
+  add_subdirectory(test/Feature_lines)
+endif()
+option(FEATURE_LINES_BUILD_BENCHMARKS "Build the benchmarks" OFF)
+if(FEATURE_LINES_BUILD_BENCHMARKS)
+  add_subdirectory(benchmark/Feature_lines)
+endif()
+
+install(DIRECTORY include/CGAL DESTINATION include)

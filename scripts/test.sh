@@ -1,0 +1,8 @@
+#!/usr/bin/env bash
+# Sets up, builds the test suite (Debug, assertions on) and runs it with ctest.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/setup.sh
+cmake -S . -B build-test -DCMAKE_BUILD_TYPE=Debug -DFEATURE_LINES_DATA_DIR="$PWD/data" >/dev/null
+cmake --build build-test -j2
+ctest --test-dir build-test --output-on-failure -j2
