@@ -1,10 +1,13 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# Few executables, many TESTs: each CGAL+Eigen translation unit costs tens of seconds.
-foreach(t test_foundation)
-  add_executable(${t} ${t}.cpp)
+# One executable per test_*.cpp, each with many TESTs (a CGAL+Eigen translation unit
+# costs tens of seconds, so keep them few).
+file(GLOB FEATURE_LINES_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+foreach(src ${FEATURE_LINES_TESTS})
+  get_filename_component(t ${src} NAME_WE)
+  add_executable(${t} ${src})
   target_link_libraries(${t} PRIVATE CGAL::Feature_lines GTest::gtest_main)
   target_compile_definitions(${t} PRIVATE FEATURE_LINES_DATA_DIR="${FEATURE_LINES_DATA_DIR}")
-  gtest_discover_tests(${t} DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(${t} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 endforeach()
