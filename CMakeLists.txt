@@ -1,4 +1,4 @@
-cmake_minimum_required(VERSION 3.14...3.25)
+cmake_minimum_required(VERSION 3.16...3.25)
 project(CGAL_Feature_lines LANGUAGES CXX)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
@@ -44,6 +44,7 @@ endif()
 set(FEATURE_LINES_DATA_DIR "" CACHE PATH "Folder holding CGAL's data set (with meshes/fandisk.off)")
 
 add_subdirectory(examples/Feature_lines)
+add_subdirectory(doc/Feature_lines)
 if(BUILD_TESTING)
   add_subdirectory(test/Feature_lines)
 endif()

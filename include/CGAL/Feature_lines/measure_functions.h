@@ -20,17 +20,6 @@ namespace CGAL {
 namespace Feature_lines {
 namespace internal {
 
-template <class TriangleMesh, class NP>
-Discrete_geometry<TriangleMesh> geometry_from_parameters(const TriangleMesh& tm, const NP& np, double unit = 0.)
-{
-  using parameters::choose_parameter;
-  using parameters::get_parameter;
-  typedef typename GetVertexPointMap<TriangleMesh, NP>::const_type VPM;
-  VPM vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
-                             get_const_property_map(CGAL::vertex_point, tm));
-  return Discrete_geometry<TriangleMesh>(tm, vpm, unit);
-}
-
 template <class Geometry, class Values, class VertexMap>
 void write_vertex_values(const Geometry& g, const Values& values, VertexMap map)
 {

@@ -24,12 +24,17 @@
   M(saliency_threshold_t, saliency_threshold)                                 \
   M(interpolation_t, interpolation)                                           \
   M(gap_bridging_t, gap_bridging)                                             \
+  M(snap_to_vertices_t, snap_to_vertices)                                     \
+  M(spur_length_t, spur_length)                                               \
   M(measure_t, measure)                                                       \
   M(camera_position_t, camera_position)                                       \
   M(contour_threshold_t, contour_threshold)                                   \
   M(vertex_measure_map_t, vertex_measure_map)                                 \
   M(vertex_smoothed_map_t, vertex_smoothed_map)                               \
   M(vertex_canyon_map_t, vertex_canyon_map)                                   \
+  M(smoothing_solver_t, smoothing_solver)                                     \
+  M(canyon_solver_t, canyon_solver)                                           \
+  M(measure_scale_t, measure_scale)                                           \
   M(refinement_t, refinement)
 
 namespace CGAL {

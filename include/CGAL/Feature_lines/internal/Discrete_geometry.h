@@ -10,6 +10,7 @@
 #define CGAL_FEATURE_LINES_INTERNAL_DISCRETE_GEOMETRY_H
 
 #include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/named_params_helper.h>
 #include <CGAL/boost/graph/iterator.h>
 #include <CGAL/Dynamic_property_map.h>
 #include <CGAL/number_utils.h>
@@ -321,6 +322,18 @@ private:
     stiffness.setFromTriplets(triplets.begin(), triplets.end());
   }
 };
+
+/// The geometry of `tm` with the `vertex_point_map` of the named parameters `np`.
+template <class TriangleMesh, class NP>
+Discrete_geometry<TriangleMesh> geometry_from_parameters(const TriangleMesh& tm, const NP& np, double unit = 0.)
+{
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  typedef typename GetVertexPointMap<TriangleMesh, NP>::const_type VPM;
+  VPM vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
+                             get_const_property_map(CGAL::vertex_point, tm));
+  return Discrete_geometry<TriangleMesh>(tm, vpm, unit);
+}
 
 } // namespace internal
 } // namespace Feature_lines

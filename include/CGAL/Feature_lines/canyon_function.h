@@ -1,0 +1,297 @@
+// Copyright (c) 2026 CGAL Feature Lines contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The canyon function z of the Ambrosio–Tortorelli approximation (§3): from a measure u0,
+// iterate the semi-implicit systems (3.10)/(3.11) for the smoothed function u and z.
+
+#ifndef CGAL_FEATURE_LINES_CANYON_FUNCTION_H
+#define CGAL_FEATURE_LINES_CANYON_FUNCTION_H
+
+#include <CGAL/Feature_lines/named_parameters.h>
+#include <CGAL/Feature_lines/internal/Ambrosio_tortorelli.h>
+#include <CGAL/Feature_lines/internal/Discrete_geometry.h>
+#include <CGAL/Feature_lines/internal/measure_channels.h>
+
+#include <CGAL/Eigen_solver_traits.h>
+#include <Eigen/IterativeLinearSolvers>
+
+#include <boost/graph/graph_traits.hpp>
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace CGAL {
+namespace Feature_lines {
+
+/// \ingroup PkgFeatureLinesCanyon
+/// The mean edge length, in the internal length unit, to which the mesh is scaled before the
+/// iterations (the "units" decision of the manual): parameters are then independent of the
+/// mesh's size and resolution.
+constexpr double default_edge_length_unit = 0.07;
+
+/// \ingroup PkgFeatureLinesCanyon
+/// Jacobi preconditioner. A distinct type from `Eigen::DiagonalPreconditioner` on purpose:
+/// `CGAL::Eigen_solver_traits<Eigen::BiCGSTAB<M>>` (default preconditioner) is a specialization
+/// without `factor()`.
+struct Jacobi_preconditioner : Eigen::DiagonalPreconditioner<double>
+{
+};
+
+/// \ingroup PkgFeatureLinesCanyon
+/// Default solver of the u-system (3.10): BiCGSTAB with a Jacobi preconditioner, started from u^n.
+typedef CGAL::Eigen_solver_traits<Eigen::BiCGSTAB<Eigen::SparseMatrix<double>, Jacobi_preconditioner> >
+    Default_smoothing_solver;
+/// \ingroup PkgFeatureLinesCanyon
+/// Default solver of the z-system (3.11), symmetric positive definite once scaled by A_M:
+/// conjugate gradients with a Jacobi preconditioner, started from z^n.
+typedef CGAL::Eigen_solver_traits<
+    Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper, Jacobi_preconditioner> >
+    Default_canyon_solver;
+
+namespace internal {
+
+inline constexpr double default_solver_tolerance = 1e-10;
+
+template <class Solver> // iterative Eigen solvers: Eigen's default tolerance (machine epsilon) is needlessly strict
+auto set_default_tolerance(Solver& s, double tol, int) -> decltype(s.solver().setTolerance(tol), void())
+{
+  s.solver().setTolerance(tol);
+}
+template <class Solver>
+void set_default_tolerance(Solver&, double, long) {}
+
+template <class NP>
+Canyon_parameters canyon_parameters(const NP& np)
+{
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  Canyon_parameters p;
+  p.alpha = choose_parameter(get_parameter(np, internal_np::alpha), p.alpha);
+  p.beta = choose_parameter(get_parameter(np, internal_np::beta), p.beta);
+  p.gamma = choose_parameter(get_parameter(np, internal_np::gamma), p.gamma);
+  p.epsilon = choose_parameter(get_parameter(np, internal_np::epsilon), p.epsilon);
+  p.time_step = choose_parameter(get_parameter(np, internal_np::time_step), p.time_step);
+  p.discretization = choose_parameter(get_parameter(np, internal_np::discretization), p.discretization);
+  p.check();
+  return p;
+}
+
+// The solver of one system: its own named parameter, else CGAL's `sparse_linear_solver`, else Default.
+template <class NP, class OwnTag, class Default>
+struct Get_system_solver
+{
+  typedef typename CGAL::internal_np::Lookup_named_param_def<
+      OwnTag, NP,
+      typename CGAL::internal_np::Lookup_named_param_def<CGAL::internal_np::sparse_linear_solver_t, NP,
+                                                         Default>::type>::type type;
+};
+
+template <class Default, class NP, class Tag>
+typename Get_system_solver<NP, Tag, Default>::type system_solver(const NP& np, Tag tag)
+{
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  if(parameters::is_default_parameter<NP, Tag>::value &&
+     parameters::is_default_parameter<NP, CGAL::internal_np::sparse_linear_solver_t>::value) {
+    Default s; // a fresh solver with a tolerance suited to these well-conditioned systems
+    set_default_tolerance(s, default_solver_tolerance, 0);
+    return choose_parameter(get_parameter(np, tag), choose_parameter(get_parameter(np, CGAL::internal_np::sparse_linear_solver), s));
+  }
+  return choose_parameter(get_parameter(np, tag),
+                          choose_parameter<Default>(get_parameter(np, CGAL::internal_np::sparse_linear_solver)));
+}
+
+template <class NP>
+double edge_length_unit(const NP& np)
+{
+  const double h = parameters::choose_parameter(parameters::get_parameter(np, internal_np::edge_length_unit),
+                                                default_edge_length_unit);
+  if(!(std::isfinite(h) && h >= 0))
+    throw std::invalid_argument("CGAL::Feature_lines: edge_length_unit must be >= 0 (0 keeps the input units)");
+  return h;
+}
+
+template <class NP>
+double measure_scale(const NP& np, double default_scale = 1.)
+{
+  const double s = parameters::choose_parameter(parameters::get_parameter(np, internal_np::measure_scale), default_scale);
+  if(!(std::isfinite(s) && s > 0))
+    throw std::invalid_argument("CGAL::Feature_lines: measure_scale must be a positive finite number");
+  return s;
+}
+
+template <class Geometry, class VertexMeasureMap>
+Eigen::MatrixXd read_measure(const Geometry& g, VertexMeasureMap u0, double scale = 1.)
+{
+  typedef Measure_channels<typename boost::property_traits<VertexMeasureMap>::value_type> Channels;
+  Eigen::MatrixXd m(Eigen::Index(g.number_of_vertices()), Channels::size);
+  for(std::size_t i = 0; i < g.number_of_vertices(); ++i) {
+    const auto value = get(u0, g.vertex_handles[i]);
+    for(int c = 0; c < Channels::size; ++c) m(Eigen::Index(i), c) = scale * Channels::get(value, c);
+  }
+  if(!m.allFinite())
+    throw std::invalid_argument("CGAL::Feature_lines: the measure function has a NaN or infinite value");
+  return m;
+}
+
+template <class Geometry, class Values, class VertexMap>
+void write_rows(const Geometry& g, const Values& values, VertexMap map)
+{
+  typedef Measure_channels<typename boost::property_traits<VertexMap>::value_type> Channels;
+  double row[64];
+  const int k = (std::min)(int(values.cols()), 64);
+  for(std::size_t i = 0; i < g.number_of_vertices(); ++i) {
+    for(int c = 0; c < Channels::size; ++c) row[c] = c < k ? values(Eigen::Index(i), c) : 0.;
+    put(map, g.vertex_handles[i], Channels::make(row));
+  }
+}
+
+// Runs the iterations until number_of_iterations, the tolerance on max|Δz|, or the visitor stops.
+template <class AT, class NP>
+void iterate(AT& at, const NP& np)
+{
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  const unsigned n = choose_parameter(get_parameter(np, CGAL::internal_np::number_of_iterations), 20u);
+  const double tol = choose_parameter(get_parameter(np, internal_np::convergence_tolerance), 0.);
+  if(!(tol >= 0)) throw std::invalid_argument("CGAL::Feature_lines: convergence_tolerance must be >= 0");
+  auto visitor = choose_parameter(get_parameter(np, CGAL::internal_np::visitor),
+                                  [](std::size_t, double) { return true; });
+  for(unsigned k = 0; k < n; ++k) {
+    const double change = at.step();
+    if(!visitor(at.number_of_iterations(), change) || change <= tol) break;
+  }
+}
+
+} // namespace internal
+
+/*!
+ * \ingroup PkgFeatureLinesCanyon
+ * \brief Iterates the Ambrosio–Tortorelli systems (3.10)/(3.11) one step at a time: set up once,
+ * call `step()` as long as wanted, read u and z at any time. This is the library form of the
+ * paper's interactive termination; `compute_canyon_function()` is the loop around it.
+ *
+ * The mesh is scaled internally so that its mean edge length is `edge_length_unit` (default
+ * `default_edge_length_unit`), which makes z independent of the size of the input.
+ * z starts at 1 and u at u0; boundaries are Neumann (the available ring).
+ *
+ * \tparam TriangleMesh a model of `FaceListGraph` and `HalfedgeListGraph`
+ * \tparam SmoothingSolver, CanyonSolver models of `SparseLinearAlgebraWithFactorTraits_d` for the u- and z-systems
+ *
+ * The constructor takes the mesh, a readable vertex map u0 (scalar values, or vectors with `x()`,`y()`,`z()`,
+ * or `std::array<FT,k>`: k channels that share one z) and the named parameters of `compute_canyon_function()`.
+ */
+template <class TriangleMesh, class SmoothingSolver = Default_smoothing_solver, class CanyonSolver = Default_canyon_solver>
+class Canyon_function_stepper
+{
+  typedef internal::Discrete_geometry<TriangleMesh> Geometry;
+  typedef internal::Ambrosio_tortorelli<Geometry, SmoothingSolver, CanyonSolver> AT;
+
+public:
+  typedef typename boost::graph_traits<TriangleMesh>::vertex_descriptor vertex_descriptor;
+
+  template <class VertexMeasureMap, class NP = parameters::Default_named_parameters>
+  Canyon_function_stepper(const TriangleMesh& tm, VertexMeasureMap u0, const NP& np = parameters::default_values())
+    : geometry_(internal::geometry_from_parameters(tm, np, internal::edge_length_unit(np))),
+      measure_scale_(internal::measure_scale(np)),
+      at_(geometry_, internal::read_measure(geometry_, u0, measure_scale_), internal::canyon_parameters(np),
+          internal::system_solver<SmoothingSolver>(np, internal_np::smoothing_solver),
+          internal::system_solver<CanyonSolver>(np, internal_np::canyon_solver))
+  {}
+
+  Canyon_function_stepper(const Canyon_function_stepper&) = delete;
+  Canyon_function_stepper& operator=(const Canyon_function_stepper&) = delete;
+
+  /// performs one iteration and returns \f$\max_i |z_i^{n+1} - z_i^n|\f$.
+  /// \throws std::runtime_error if a linear solver fails.
+  double step() { return at_.step(); }
+  /// the number of iterations done so far.
+  std::size_t number_of_iterations() const { return at_.number_of_iterations(); }
+  /// z at vertex `v`.
+  double canyon(vertex_descriptor v) const { return at_.canyon()[Eigen::Index(geometry_.index(v))]; }
+  /// channel `c` of u at vertex `v`.
+  double smoothed(vertex_descriptor v, int c = 0) const
+  { return at_.smoothed()(Eigen::Index(geometry_.index(v)), c) / measure_scale_; }
+  /// writes z into a writable vertex map of a floating-point type.
+  template <class VertexScalarMap>
+  void write_canyon(VertexScalarMap z) const { internal::write_rows(geometry_, at_.canyon(), z); }
+  /// writes u into a writable vertex map with the value type of u0.
+  template <class VertexMeasureMap>
+  void write_smoothed(VertexMeasureMap u) const
+  { internal::write_rows(geometry_, Eigen::MatrixXd(at_.smoothed() / measure_scale_), u); }
+
+  /// \cond SKIP_IN_MANUAL
+  const Geometry& geometry() const { return geometry_; }
+  const AT& solver() const { return at_; }
+  /// \endcond
+
+private:
+  Geometry geometry_;
+  double measure_scale_;
+  AT at_;
+};
+
+/*!
+ * \ingroup PkgFeatureLinesCanyon
+ * \brief computes the smoothed function u and the canyon function z (≈0 on the discontinuity set Γ
+ * of u0, 1 elsewhere) by iterating the semi-implicit systems (3.10) and (3.11).
+ *
+ * \tparam TriangleMesh a model of `FaceListGraph` and `HalfedgeListGraph`
+ * \tparam VertexMeasureMap a `ReadablePropertyMap` from vertices to u0: a floating-point scalar, or a vector
+ *         type with `x()`, `y()`, `z()` (e.g. `Vector_3` of normals), or `std::array<FT,k>` (k channels, one z)
+ * \tparam VertexSmoothedMap a `WritablePropertyMap` with the value type of `VertexMeasureMap` (u out)
+ * \tparam VertexCanyonMap a `WritablePropertyMap` with a floating-point value type (z out)
+ *
+ * \cgalNamedParamsBegin
+ *   \cgalParamNBegin{alpha} \cgalParamDescription{α, weight of the length of Γ} \cgalParamType{double > 0} \cgalParamDefault{0.2} \cgalParamNEnd
+ *   \cgalParamNBegin{beta} \cgalParamDescription{β, the scale: small values find fine features, large values coarse ones (paper Fig. 5.6)}
+ *     \cgalParamType{double > 0} \cgalParamDefault{0.18 (paper's fandisk)} \cgalParamNEnd
+ *   \cgalParamNBegin{gamma} \cgalParamDescription{γ, fidelity of u to u0} \cgalParamType{double > 0} \cgalParamDefault{0.5} \cgalParamNEnd
+ *   \cgalParamNBegin{epsilon} \cgalParamDescription{ε, width of the transition of z around Γ, in internal length units}
+ *     \cgalParamType{double > 0} \cgalParamDefault{0.5} \cgalParamNEnd
+ *   \cgalParamNBegin{time_step} \cgalParamDescription{Δt of the semi-implicit scheme} \cgalParamType{double > 0} \cgalParamDefault{0.001} \cgalParamNEnd
+ *   \cgalParamNBegin{number_of_iterations} \cgalParamDescription{maximum number of iterations} \cgalParamType{unsigned int} \cgalParamDefault{20} \cgalParamNEnd
+ *   \cgalParamNBegin{convergence_tolerance} \cgalParamDescription{stop when \f$\max_i|z_i^{n+1}-z_i^n|\f$ is at most this}
+ *     \cgalParamType{double >= 0} \cgalParamDefault{0 (run all iterations)} \cgalParamNEnd
+ *   \cgalParamNBegin{visitor} \cgalParamDescription{called after every iteration as `visitor(iteration, max_change)`; returning `false` stops}
+ *     \cgalParamType{a callable `bool(std::size_t, double)`} \cgalParamDefault{none} \cgalParamNEnd
+ *   \cgalParamNBegin{discretization} \cgalParamDescription{the u-system: the paper's (3.10) or the symmetric finite-element variant}
+ *     \cgalParamType{`Smoothing_discretization`} \cgalParamDefault{`Smoothing_discretization::PAPER`} \cgalParamNEnd
+ *   \cgalParamNBegin{measure_scale} \cgalParamDescription{u0 is multiplied by this before the iterations (u is written
+ *     back in the units of u0). z reacts to jumps of u0 of the order of 1/`edge_length_unit` (≈14, the mean curvature at a
+ *     crease of one radian in internal units): a measure with other units, e.g. a 0/1 indicator, needs a scale of about 14.}
+ *     \cgalParamType{double > 0} \cgalParamDefault{1 (u0 as given, the paper's behaviour)} \cgalParamNEnd
+ *   \cgalParamNBegin{edge_length_unit} \cgalParamDescription{the mean edge length the mesh is scaled to before iterating; 0 keeps the input units}
+ *     \cgalParamType{double >= 0} \cgalParamDefault{`default_edge_length_unit` (0.07)} \cgalParamNEnd
+ *   \cgalParamNBegin{sparse_linear_solver} \cgalParamDescription{solver used for both systems unless the next two are given;
+ *     it must handle the non-symmetric u-system of the PAPER discretization}
+ *     \cgalParamType{a model of `SparseLinearAlgebraWithFactorTraits_d`} \cgalParamDefault{see below} \cgalParamNEnd
+ *   \cgalParamNBegin{smoothing_solver} \cgalParamDescription{solver of the u-system} \cgalParamDefault{`Default_smoothing_solver`} \cgalParamNEnd
+ *   \cgalParamNBegin{canyon_solver} \cgalParamDescription{solver of the z-system} \cgalParamDefault{`Default_canyon_solver`} \cgalParamNEnd
+ *   \cgalParamNBegin{vertex_point_map} \cgalParamDescription{the points of the vertices} \cgalParamDefault{`boost::get(CGAL::vertex_point, tm)`} \cgalParamNEnd
+ * \cgalNamedParamsEnd
+ *
+ * \returns the number of iterations performed.
+ * \throws std::invalid_argument on non-triangle faces, non-finite coordinates or measure values, or a parameter out of range.
+ * \throws std::runtime_error if a linear solver fails (no NaN is ever written).
+ * \warning floating-point linear algebra.
+ */
+template <class TriangleMesh, class VertexMeasureMap, class VertexSmoothedMap, class VertexCanyonMap,
+          class NP = parameters::Default_named_parameters>
+std::size_t compute_canyon_function(const TriangleMesh& tm, VertexMeasureMap u0, VertexSmoothedMap u,
+                                    VertexCanyonMap z, const NP& np = parameters::default_values())
+{
+  typedef typename internal::Get_system_solver<NP, internal_np::smoothing_solver_t, Default_smoothing_solver>::type US;
+  typedef typename internal::Get_system_solver<NP, internal_np::canyon_solver_t, Default_canyon_solver>::type ZS;
+  Canyon_function_stepper<TriangleMesh, US, ZS> stepper(tm, u0, np);
+  internal::iterate(stepper, np);
+  stepper.write_smoothed(u);
+  stepper.write_canyon(z);
+  return stepper.number_of_iterations();
+}
+
+} // namespace Feature_lines
+} // namespace CGAL
+
+#endif // CGAL_FEATURE_LINES_CANYON_FUNCTION_H

@@ -1,0 +1,233 @@
+// Copyright (c) 2026 CGAL Feature Lines contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The semi-implicit scheme of §3.3.3: one iteration solves the u-system (3.10) with z^n,
+// then the z-system (3.11) with u^{n+1}. u may have k channels (a vector-valued measure);
+// they share the u-matrix and one canyon function z.
+
+#ifndef CGAL_FEATURE_LINES_INTERNAL_AMBROSIO_TORTORELLI_H
+#define CGAL_FEATURE_LINES_INTERNAL_AMBROSIO_TORTORELLI_H
+
+#include <CGAL/Feature_lines/internal/Discrete_geometry.h>
+#include <CGAL/Feature_lines/internal/Fixed_pattern_system.h>
+
+#include <Eigen/Core>
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Feature_lines {
+
+/// \ingroup PkgFeatureLinesCanyon
+/// Discretization of the u-equation (3.4a).
+enum class Smoothing_discretization {
+  /// (3.8)/(3.10) as printed: z²Δu + 2z⟨∇z,∇u⟩ with the vertex gradients (3.5); non-symmetric matrix.
+  PAPER,
+  /// The finite-element weak form of div(z²∇u) with lumped mass: symmetric positive definite.
+  SYMMETRIC
+};
+
+namespace internal {
+
+struct Canyon_parameters
+{
+  double alpha = 0.2, beta = 0.18, gamma = 0.5, epsilon = 0.5, time_step = 0.001;
+  Smoothing_discretization discretization = Smoothing_discretization::PAPER;
+
+  void check() const
+  {
+    auto positive = [](double x, const char* name) {
+      if(!(std::isfinite(x) && x > 0))
+        throw std::invalid_argument(std::string("CGAL::Feature_lines: parameter ") + name +
+                                    " must be a positive finite number, got " + std::to_string(x));
+    };
+    positive(alpha, "alpha");
+    positive(beta, "beta");
+    positive(gamma, "gamma");
+    positive(epsilon, "epsilon");
+    positive(time_step, "time_step");
+  }
+};
+
+template <class Geometry, class USolver, class ZSolver>
+class Ambrosio_tortorelli
+{
+public:
+  typedef Eigen::SparseMatrix<double> Sparse_matrix;
+
+  /// `u0` is n x k (k channels); u starts at u0 and z at 1.
+  Ambrosio_tortorelli(const Geometry& g, const Eigen::MatrixXd& u0, const Canyon_parameters& p,
+                      const USolver& u_solver, const ZSolver& z_solver)
+    : g_(g), p_(p), u0_(u0), u_(u0), z_(Eigen::VectorXd::Ones(Eigen::Index(g.number_of_vertices()))),
+      u_system_(u_solver, g.stiffness, "u-system (3.10)"), z_system_(z_solver, g.stiffness, "z-system (3.11)")
+  {
+    p_.check();
+    if(u0.rows() != Eigen::Index(g.number_of_vertices()) || u0.cols() < 1)
+      throw std::invalid_argument("CGAL::Feature_lines: the measure must have one value per vertex");
+    if(!u0.allFinite())
+      throw std::invalid_argument("CGAL::Feature_lines: the measure function has a NaN or infinite value");
+    if(p_.discretization == Smoothing_discretization::PAPER && u_system_.stores_lower_triangle_only())
+      throw std::invalid_argument("CGAL::Feature_lines: the paper's u-system (3.10) is not symmetric; "
+                                  "its solver must not be a symmetric-only solver");
+    cache_face_positions();
+  }
+
+  /// One iteration; returns max_i |z_i^{n+1} - z_i^n|.
+  double step()
+  {
+    const Eigen::VectorXd z_old = z_;
+    solve_u();
+    solve_z();
+    ++iterations_;
+    return (z_ - z_old).cwiseAbs().maxCoeff();
+  }
+
+  const Eigen::MatrixXd& smoothed() const { return u_; }
+  const Eigen::VectorXd& canyon() const { return z_; }
+  const Eigen::MatrixXd& measure() const { return u0_; }
+  std::size_t number_of_iterations() const { return iterations_; }
+  /// The matrices of the last iteration, in the 1-ring pattern (for tests and diagnostics).
+  const Sparse_matrix& u_matrix() const { return u_system_.matrix(); }
+  const Sparse_matrix& z_matrix() const { return z_system_.matrix(); }
+  const Canyon_parameters& parameters() const { return p_; }
+
+  /// Σ_channels |∇u_c|² at each vertex with the vertex gradients (3.5).
+  Eigen::VectorXd squared_gradient_norm(const Eigen::MatrixXd& u) const
+  {
+    Eigen::VectorXd s = Eigen::VectorXd::Zero(u.rows());
+    for(Eigen::Index c = 0; c < u.cols(); ++c) {
+      const Eigen::VectorXd col = u.col(c);
+      const auto grad = g_.vertex_gradients(col);
+      for(Eigen::Index i = 0; i < s.size(); ++i) s[i] += grad[std::size_t(i)].squaredNorm();
+    }
+    return s;
+  }
+
+private:
+  double inverse(double a) const { return a > 0 ? 1. / a : 0.; }
+
+  void cache_face_positions()
+  {
+    // Both systems copy the stiffness pattern, so one table of positions serves both.
+    const auto& F = g_.faces;
+    face_pos_.resize(F.size());
+    for(std::size_t f = 0; f < F.size(); ++f)
+      for(int a = 0; a < 3; ++a)
+        for(int b = 0; b < 3; ++b)
+          face_pos_[f][3 * a + b] = u_system_.position(Eigen::Index(F[f][a]), Eigen::Index(F[f][b]));
+    diag_pos_.resize(g_.number_of_vertices());
+    for(std::size_t i = 0; i < diag_pos_.size(); ++i) diag_pos_[i] = u_system_.position(Eigen::Index(i), Eigen::Index(i));
+  }
+
+  void solve_u()
+  {
+    Sparse_matrix& A = u_system_.matrix();
+    const double bt = p_.beta * p_.time_step, gt = p_.gamma * p_.time_step;
+    const std::size_t n = g_.number_of_vertices();
+    Eigen::MatrixXd b = u_ + gt * u0_;
+    if(p_.discretization == Smoothing_discretization::PAPER) {
+      assemble_paper_u(A, bt);
+      for(std::size_t i = 0; i < n; ++i) A.valuePtr()[diag_pos_[i]] += 1. + gt;
+    } else {
+      assemble_symmetric_u(A, bt);
+      for(std::size_t i = 0; i < n; ++i) {
+        const double m = g_.mixed_area[i];
+        if(m > 0) b.row(Eigen::Index(i)) *= m;
+        A.valuePtr()[diag_pos_[i]] += (m > 0 ? m : 1.) * (1. + gt); // a vertex without area keeps (3.10)'s identity row
+      }
+    }
+    u_system_.solve(b, u_);
+  }
+
+  // (3.10): a_ij = δ_ij(1 + γΔt) + βΔt [ z_i²/A_M(i) K_ij - 2 z_i/A(i)² ⟨G_z(i), Σ_{T∋i,j} |T| ∇φ_jT⟩ ],
+  // with K the cotangent stiffness (K_ii = Σ w_ij, K_ij = -w_ij) and G_z(i) = Σ_{T∋i} |T| ∇z|_T.
+  void assemble_paper_u(Sparse_matrix& A, double bt)
+  {
+    const Sparse_matrix& K = g_.stiffness;
+    std::copy(K.valuePtr(), K.valuePtr() + K.nonZeros(), A.valuePtr());
+    for(Eigen::Index c = 0; c < A.outerSize(); ++c)
+      for(Sparse_matrix::InnerIterator it(A, c); it; ++it) {
+        const double zi = z_[it.row()];
+        it.valueRef() *= bt * zi * zi * inverse(g_.mixed_area[std::size_t(it.row())]);
+      }
+    std::vector<Vec3> gz(g_.number_of_vertices(), Vec3::Zero());
+    for(std::size_t f = 0; f < g_.number_of_faces(); ++f) {
+      const Vec3 gf = g_.face_area[f] * g_.face_gradient(f, z_);
+      for(std::size_t v : g_.faces[f]) gz[v] += gf;
+    }
+    for(std::size_t f = 0; f < g_.number_of_faces(); ++f)
+      for(int a = 0; a < 3; ++a) {
+        const std::size_t i = g_.faces[f][a];
+        const double ai = g_.ring_area[i];
+        const double coupling = ai > 0 ? 2. * z_[Eigen::Index(i)] / (ai * ai) : 0.;
+        for(int b = 0; b < 3; ++b)
+          A.valuePtr()[face_pos_[f][3 * a + b]] -= bt * coupling * g_.face_area[f] * gz[i].dot(g_.hat_gradient[f][b]);
+      }
+  }
+
+  // Symmetric variant: βΔt K(z²) with K(z²)_ij = Σ_T z̄_T² |T| ∇φ_i·∇φ_j (z̄_T² = mean of z² on T),
+  // i.e. the cotangent stiffness with per-face weights; the mass is lumped (diag A_M).
+  void assemble_symmetric_u(Sparse_matrix& A, double bt)
+  {
+    std::fill(A.valuePtr(), A.valuePtr() + A.nonZeros(), 0.);
+    for(std::size_t f = 0; f < g_.number_of_faces(); ++f) {
+      const auto& t = g_.faces[f];
+      double z2 = 0.;
+      for(std::size_t v : t) z2 += z_[Eigen::Index(v)] * z_[Eigen::Index(v)] / 3.;
+      add_face_stiffness(A, face_pos_[f], f, bt * z2);
+    }
+  }
+
+  // Adds w * (the stiffness of face f) into A: the corner-c cotangent weighs the opposite edge.
+  void add_face_stiffness(Sparse_matrix& A, const std::array<Eigen::Index, 9>& pos, std::size_t f, double w) const
+  {
+    for(int c = 0; c < 3; ++c) {
+      const int a = (c + 1) % 3, b = (c + 2) % 3;
+      const double e = 0.5 * w * g_.corner_cot[f][c];
+      A.valuePtr()[pos[3 * a + b]] -= e;
+      A.valuePtr()[pos[3 * b + a]] -= e;
+      A.valuePtr()[pos[3 * a + a]] += e;
+      A.valuePtr()[pos[3 * b + b]] += e;
+    }
+  }
+
+  // (3.11) multiplied by A_M(i), which makes it symmetric positive definite:
+  // [A_M (1 + αΔt/ε + βΔt|∇u|²)]_ii + εαΔt K, right-hand side A_M (z^n + αΔt/ε).
+  void solve_z()
+  {
+    Sparse_matrix& A = z_system_.matrix();
+    const double at = p_.alpha * p_.time_step, bt = p_.beta * p_.time_step;
+    const Sparse_matrix& K = g_.stiffness;
+    for(Eigen::Index k = 0; k < K.nonZeros(); ++k) A.valuePtr()[k] = p_.epsilon * at * K.valuePtr()[k];
+    const Eigen::VectorXd grad2 = squared_gradient_norm(u_);
+    Eigen::MatrixXd b(z_.size(), 1);
+    for(Eigen::Index i = 0; i < z_.size(); ++i) {
+      const double m = g_.mixed_area[std::size_t(i)];
+      const double w = m > 0 ? m : 1.; // a vertex without area keeps the unscaled row of (3.11)
+      A.valuePtr()[diag_pos_[std::size_t(i)]] += w * (1. + at / p_.epsilon + (m > 0 ? bt * grad2[i] : 0.));
+      b(i, 0) = w * (z_[i] + at / p_.epsilon);
+    }
+    Eigen::MatrixXd z = z_;
+    z_system_.solve(b, z);
+    z_ = z.col(0);
+  }
+
+  const Geometry& g_;
+  Canyon_parameters p_;
+  Eigen::MatrixXd u0_, u_;
+  Eigen::VectorXd z_;
+  Fixed_pattern_system<USolver> u_system_;
+  Fixed_pattern_system<ZSolver> z_system_;
+  std::vector<std::array<Eigen::Index, 9> > face_pos_; // (corner a, corner b) -> value index
+  std::vector<Eigen::Index> diag_pos_;
+  std::size_t iterations_ = 0;
+};
+
+} // namespace internal
+} // namespace Feature_lines
+} // namespace CGAL
+
+#endif

@@ -1,0 +1,314 @@
+// The Ambrosio–Tortorelli canyon solver: systems (3.10) and (3.11).
+#include <CGAL/Feature_lines/canyon_function.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polyhedron_3.h>
+#include <CGAL/Surface_mesh.h>
+#include <Eigen/SparseLU>
+#include <Eigen/Eigenvalues>
+
+#include <gtest/gtest.h>
+
+#include <memory>
+#include <random>
+
+#include "test_meshes.h"
+
+namespace FL = CGAL::Feature_lines;
+typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
+typedef CGAL::Surface_mesh<K::Point_3> Mesh;
+typedef CGAL::Polyhedron_3<K> Polyhedron;
+typedef Mesh::Vertex_index V;
+using FL::internal::Vec3;
+
+typedef CGAL::Eigen_solver_traits<Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int> > > Direct_solver;
+
+namespace {
+
+Mesh::Property_map<V, double> scalar_map(Mesh& m, const std::string& name, double value = 0.)
+{
+  return m.add_property_map<V, double>(name, value).first;
+}
+
+// u0 = 1 above the plane z = 0.1, 0 below: a jump along a circle of the sphere.
+Mesh::Property_map<V, double> step_measure(Mesh& m, double height = 1.)
+{
+  auto u0 = scalar_map(m, "v:u0");
+  for(V v : m.vertices()) u0[v] = m.point(v).z() > 0.1 ? height : 0.;
+  return u0;
+}
+
+// A solver that counts its factorizations and can be told to fail.
+struct Counting_solver : Direct_solver
+{
+  std::shared_ptr<int> factorizations = std::make_shared<int>(0);
+  bool fail = false;
+  bool factor(const Matrix& A, NT& D)
+  {
+    ++*factorizations;
+    return !fail && Direct_solver::factor(A, D);
+  }
+};
+
+} // namespace
+
+TEST(Canyon, ConstantMeasureIsAFixedPoint)
+{
+  for(const auto& soup : {test_meshes::icosphere(3), test_meshes::jittered_grid(12, 0.3)}) {
+    Mesh m = test_meshes::to_mesh<Mesh>(soup);
+    auto u0 = scalar_map(m, "v:u0", 2.5), u = scalar_map(m, "v:u"), z = scalar_map(m, "v:z");
+    for(auto disc : {FL::Smoothing_discretization::PAPER, FL::Smoothing_discretization::SYMMETRIC}) {
+      FL::compute_canyon_function(m, u0, u, z, FL::parameters::number_of_iterations(10u).discretization(disc));
+      for(V v : m.vertices()) {
+        EXPECT_NEAR(z[v], 1., 1e-12);
+        EXPECT_NEAR(u[v], 2.5, 1e-12);
+      }
+    }
+  }
+}
+
+// (3.8) and (3.9), evaluated vertex by vertex with the operators (3.5) and (3.6), multiplied by Δt.
+TEST(Canyon, EachStepSatisfiesTheDiscreteEquations)
+{
+  Mesh m = test_meshes::to_mesh<Mesh>(test_meshes::torus(30, 14));
+  auto u0 = scalar_map(m, "v:u0");
+  for(V v : m.vertices()) u0[v] = std::sin(4 * m.point(v).x()) + (m.point(v).z() > 0 ? 1. : 0.);
+  const double alpha = 0.2, beta = 0.5, gamma = 0.5, eps = 0.5, dt = 0.01;
+  FL::Canyon_function_stepper<Mesh, Direct_solver, Direct_solver> stepper(
+      m, u0, FL::parameters::alpha(alpha).beta(beta).gamma(gamma).epsilon(eps).time_step(dt));
+  const auto& g = stepper.geometry();
+  const Eigen::VectorXd c = stepper.solver().measure().col(0);
+  for(int it = 0; it < 4; ++it) {
+    const Eigen::VectorXd un = stepper.solver().smoothed().col(0), zn = stepper.solver().canyon();
+    stepper.step();
+    const Eigen::VectorXd u = stepper.solver().smoothed().col(0), z = stepper.solver().canyon();
+    const Eigen::VectorXd lap_u = g.laplacian(u), lap_z = g.laplacian(z);
+    const auto grad_u = g.vertex_gradients(u), grad_z = g.vertex_gradients(zn);
+    double worst_u = 0., worst_z = 0.;
+    for(Eigen::Index i = 0; i < u.size(); ++i) {
+      const std::size_t k = std::size_t(i);
+      const double ru = (u[i] - un[i]) - dt * (beta * (zn[i] * zn[i] * lap_u[i] + 2 * zn[i] * grad_z[k].dot(grad_u[k])) -
+                                               gamma * (u[i] - c[i]));
+      const double rz = (z[i] - zn[i]) - dt * (alpha * (eps * lap_z[i] + (1 - z[i]) / eps) -
+                                               beta * grad_u[k].squaredNorm() * z[i]);
+      worst_u = (std::max)(worst_u, std::abs(ru));
+      worst_z = (std::max)(worst_z, std::abs(rz));
+    }
+    EXPECT_LT(worst_u, 1e-8) << "iteration " << it;
+    EXPECT_LT(worst_z, 1e-8) << "iteration " << it;
+    EXPECT_GT((z - zn).cwiseAbs().maxCoeff(), 1e-4); // the step did something
+  }
+}
+
+TEST(Canyon, DefaultIterativeSolversReachTheDirectSolution)
+{
+  Mesh m = test_meshes::to_mesh<Mesh>(test_meshes::icosphere(4));
+  auto u0 = step_measure(m);
+  auto np = FL::parameters::measure_scale(14.).number_of_iterations(10u);
+  FL::Canyon_function_stepper<Mesh> iterative(m, u0, np);
+  FL::Canyon_function_stepper<Mesh, Direct_solver, Direct_solver> direct(m, u0, np);
+  for(int i = 0; i < 10; ++i) { iterative.step(); direct.step(); }
+  EXPECT_LT((iterative.solver().canyon() - direct.solver().canyon()).cwiseAbs().maxCoeff(), 1e-7);
+  EXPECT_LT((iterative.solver().smoothed() - direct.solver().smoothed()).cwiseAbs().maxCoeff(), 1e-7);
+}
+
+TEST(Canyon, ScaledZMatrixIsSymmetricAndDiagonallyDominant_SymmetricUMatrixIsSPD)
+{
+  Mesh m = test_meshes::to_mesh<Mesh>(test_meshes::icosphere(2));
+  auto u0 = step_measure(m);
+  FL::Canyon_function_stepper<Mesh> stepper(m, u0, FL::parameters::measure_scale(14.).discretization(FL::Smoothing_discretization::SYMMETRIC));
+  for(int i = 0; i < 3; ++i) stepper.step();
+  const Eigen::MatrixXd Z = Eigen::MatrixXd(stepper.solver().z_matrix());
+  const Eigen::MatrixXd U = Eigen::MatrixXd(stepper.solver().u_matrix());
+  EXPECT_LT((Z - Z.transpose()).cwiseAbs().maxCoeff(), 1e-15 * Z.cwiseAbs().maxCoeff());
+  for(Eigen::Index i = 0; i < Z.rows(); ++i) {
+    const double off = Z.row(i).cwiseAbs().sum() - std::abs(Z(i, i));
+    EXPECT_GT(Z(i, i), off);
+  }
+  EXPECT_LT((U - U.transpose()).cwiseAbs().maxCoeff(), 1e-15 * U.cwiseAbs().maxCoeff());
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(U);
+  EXPECT_GT(eig.eigenvalues().minCoeff(), 0.);
+  // The paper's u-matrix is not symmetric once z varies.
+  FL::Canyon_function_stepper<Mesh> paper(m, u0, FL::parameters::measure_scale(14.));
+  for(int i = 0; i < 3; ++i) paper.step();
+  const Eigen::MatrixXd P = Eigen::MatrixXd(paper.solver().u_matrix());
+  EXPECT_GT((P - P.transpose()).cwiseAbs().maxCoeff(), 1e-6);
+}
+
+TEST(Canyon, StepMeasureGivesACanyonAlongTheJumpAndKeepsTheJump)
+{
+  Mesh m = test_meshes::to_mesh<Mesh>(test_meshes::icosphere(5));
+  auto u0 = step_measure(m);
+  auto u = scalar_map(m, "v:u"), z = scalar_map(m, "v:z");
+  const double h = FL::internal::Discrete_geometry<Mesh>(m, get(CGAL::vertex_point, m)).mean_edge_length;
+  for(auto disc : {FL::Smoothing_discretization::PAPER, FL::Smoothing_discretization::SYMMETRIC}) {
+    // A 0/1 jump acts like a crease once scaled to curvature units (about 1/edge_length_unit).
+    FL::compute_canyon_function(m, u0, u, z, FL::parameters::measure_scale(14.).discretization(disc));
+    std::size_t on_jump = 0, far = 0;
+    for(V v : m.vertices()) {
+      bool touches_jump = false; // an endpoint of an edge across the cut
+      for(V w : CGAL::vertices_around_target(m.halfedge(v), m)) touches_jump |= u0[w] != u0[v];
+      if(touches_jump) { ++on_jump; EXPECT_LT(z[v], 0.2); }
+      if(std::abs(m.point(v).z() - 0.1) > 6 * h) { ++far; EXPECT_GT(z[v], 0.9); EXPECT_NEAR(u[v], u0[v], 0.02); }
+    }
+    EXPECT_GT(on_jump, 200u);
+    EXPECT_GT(far, 5000u);
+  }
+}
+
+TEST(Canyon, InvariantToUniformScalingAndVertexOrder)
+{
+  auto soup = test_meshes::icosphere(3);
+  Mesh a = test_meshes::to_mesh<Mesh>(soup);
+  auto scaled = soup;
+  for(auto& p : scaled.points) for(double& x : p) x = 250. * x - 3.;
+  // a random permutation of the vertices
+  std::vector<std::size_t> perm(soup.points.size());
+  std::iota(perm.begin(), perm.end(), 0);
+  std::shuffle(perm.begin(), perm.end(), std::mt19937(7));
+  test_meshes::Soup shuffled = scaled;
+  for(std::size_t i = 0; i < perm.size(); ++i) shuffled.points[perm[i]] = scaled.points[i];
+  for(auto& t : shuffled.triangles) for(auto& v : t) v = perm[v];
+  Mesh b = test_meshes::to_mesh<Mesh>(shuffled);
+  auto ua = step_measure(a), ub = scalar_map(b, "v:u0");
+  for(std::size_t i = 0; i < perm.size(); ++i) ub[V(perm[i])] = ua[V(i)];
+  auto za = scalar_map(a, "v:z"), zb = scalar_map(b, "v:z"), sa = scalar_map(a, "v:u"), sb = scalar_map(b, "v:u");
+  FL::compute_canyon_function(a, ua, sa, za, FL::parameters::measure_scale(14.));
+  FL::compute_canyon_function(b, ub, sb, zb, FL::parameters::measure_scale(14.));
+  double worst = 0., lowest = 1.;
+  for(std::size_t i = 0; i < perm.size(); ++i) {
+    worst = (std::max)(worst, std::abs(za[V(i)] - zb[V(perm[i])]));
+    lowest = (std::min)(lowest, za[V(i)]);
+  }
+  EXPECT_LT(worst, 1e-8);
+  EXPECT_LT(lowest, 0.5); // there is a canyon to compare
+}
+
+TEST(Canyon, SurfaceMeshAndPolyhedronAgree)
+{
+  const auto soup = test_meshes::torus(24, 12);
+  Mesh sm = test_meshes::to_mesh<Mesh>(soup);
+  Polyhedron ph = test_meshes::to_mesh<Polyhedron>(soup);
+  auto u0 = scalar_map(sm, "v:u0"), u = scalar_map(sm, "v:u"), z = scalar_map(sm, "v:z");
+  for(V v : sm.vertices()) u0[v] = sm.point(v).x() > 0.3 ? 1. : 0.;
+  auto pu0 = get(CGAL::dynamic_vertex_property_t<double>(), ph);
+  auto pu = get(CGAL::dynamic_vertex_property_t<double>(), ph);
+  auto pz = get(CGAL::dynamic_vertex_property_t<double>(), ph);
+  for(auto v : vertices(ph)) put(pu0, v, v->point().x() > 0.3 ? 1. : 0.);
+  FL::compute_canyon_function(sm, u0, u, z, FL::parameters::measure_scale(14.));
+  FL::compute_canyon_function(ph, pu0, pu, pz, FL::parameters::measure_scale(14.));
+  auto it = vertices(ph).begin();
+  for(V v : sm.vertices()) {
+    EXPECT_NEAR(z[v], get(pz, *it), 1e-9);
+    EXPECT_NEAR(u[v], get(pu, *it), 1e-9);
+    ++it;
+  }
+}
+
+TEST(Canyon, VectorMeasureWithOneChannelEqualsTheScalarMeasure)
+{
+  Mesh m = test_meshes::to_mesh<Mesh>(test_meshes::icosphere(3));
+  auto u0 = step_measure(m);
+  auto v0 = m.add_property_map<V, K::Vector_3>("v:v0").first;
+  auto vu = m.add_property_map<V, K::Vector_3>("v:vu").first;
+  for(V v : m.vertices()) v0[v] = K::Vector_3(0., u0[v], 0.);
+  auto u = scalar_map(m, "v:u"), z = scalar_map(m, "v:z"), zv = scalar_map(m, "v:zv");
+  FL::compute_canyon_function(m, u0, u, z, FL::parameters::measure_scale(14.));
+  FL::compute_canyon_function(m, v0, vu, zv, FL::parameters::measure_scale(14.));
+  for(V v : m.vertices()) {
+    EXPECT_NEAR(z[v], zv[v], 1e-9);
+    EXPECT_NEAR(u[v], vu[v].y(), 1e-9);
+    EXPECT_EQ(vu[v].x(), 0.);
+  }
+}
+
+TEST(Canyon, UserSolverIsUsedAndVisitorStops)
+{
+  Mesh m = test_meshes::to_mesh<Mesh>(test_meshes::icosphere(2));
+  auto u0 = step_measure(m);
+  auto u = scalar_map(m, "v:u"), z = scalar_map(m, "v:z");
+  Counting_solver solver;
+  std::size_t calls = 0;
+  const std::size_t done = FL::compute_canyon_function(m, u0, u, z,
+      FL::parameters::sparse_linear_solver(solver).number_of_iterations(50u)
+          .visitor([&](std::size_t k, double change) { ++calls; EXPECT_GE(change, 0.); return k < 3; }));
+  EXPECT_EQ(done, 3u);
+  EXPECT_EQ(calls, 3u);
+  EXPECT_EQ(*solver.factorizations, 6); // copies share the counter: u and z, three iterations each
+}
+
+TEST(Canyon, ConvergenceToleranceStops)
+{
+  Mesh m = test_meshes::to_mesh<Mesh>(test_meshes::icosphere(2));
+  auto u0 = step_measure(m);
+  auto u = scalar_map(m, "v:u"), z = scalar_map(m, "v:z");
+  std::vector<double> changes;
+  const std::size_t done = FL::compute_canyon_function(m, u0, u, z,
+      FL::parameters::measure_scale(14.).number_of_iterations(1000u).convergence_tolerance(1e-3)
+          .visitor([&](std::size_t, double c) { changes.push_back(c); return true; }));
+  EXPECT_LT(done, 1000u);
+  EXPECT_LE(changes.back(), 1e-3);
+  for(std::size_t i = 0; i + 1 < changes.size(); ++i) EXPECT_GT(changes[i], 1e-3);
+}
+
+TEST(Canyon, BadParametersAreRejected)
+{
+  Mesh m = test_meshes::to_mesh<Mesh>(test_meshes::icosphere(1));
+  auto u0 = step_measure(m);
+  auto u = scalar_map(m, "v:u"), z = scalar_map(m, "v:z");
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  for(double bad : {0., -1., nan, std::numeric_limits<double>::infinity()}) {
+    EXPECT_THROW(FL::compute_canyon_function(m, u0, u, z, FL::parameters::alpha(bad)), std::invalid_argument);
+    EXPECT_THROW(FL::compute_canyon_function(m, u0, u, z, FL::parameters::beta(bad)), std::invalid_argument);
+    EXPECT_THROW(FL::compute_canyon_function(m, u0, u, z, FL::parameters::gamma(bad)), std::invalid_argument);
+    EXPECT_THROW(FL::compute_canyon_function(m, u0, u, z, FL::parameters::epsilon(bad)), std::invalid_argument);
+    EXPECT_THROW(FL::compute_canyon_function(m, u0, u, z, FL::parameters::time_step(bad)), std::invalid_argument);
+  }
+  EXPECT_THROW(FL::compute_canyon_function(m, u0, u, z, FL::parameters::edge_length_unit(-1.)), std::invalid_argument);
+  EXPECT_THROW(FL::compute_canyon_function(m, u0, u, z, FL::parameters::convergence_tolerance(nan)), std::invalid_argument);
+  u0[*m.vertices().begin()] = nan;
+  try {
+    FL::compute_canyon_function(m, u0, u, z);
+    FAIL() << "a NaN measure was accepted";
+  } catch(const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("NaN"), std::string::npos);
+  }
+}
+
+TEST(Canyon, SolverFailureIsReportedNotReturnedAsNaN)
+{
+  Mesh m = test_meshes::to_mesh<Mesh>(test_meshes::icosphere(1));
+  auto u0 = step_measure(m);
+  auto u = scalar_map(m, "v:u", -7.), z = scalar_map(m, "v:z", -7.);
+  Counting_solver failing;
+  failing.fail = true;
+  EXPECT_THROW(FL::compute_canyon_function(m, u0, u, z, FL::parameters::sparse_linear_solver(failing)), std::runtime_error);
+  for(V v : m.vertices()) EXPECT_EQ(z[v], -7.); // nothing written
+}
+
+TEST(Canyon, SymmetricSolverIsRefusedForThePaperSystem)
+{
+  Mesh m = test_meshes::to_mesh<Mesh>(test_meshes::icosphere(1));
+  auto u0 = step_measure(m);
+  auto u = scalar_map(m, "v:u"), z = scalar_map(m, "v:z");
+  typedef CGAL::Eigen_solver_traits<Eigen::ConjugateGradient<Eigen::SparseMatrix<double> > > Symmetric_only;
+  EXPECT_THROW(FL::compute_canyon_function(m, u0, u, z, FL::parameters::smoothing_solver(Symmetric_only())), std::invalid_argument);
+  EXPECT_NO_THROW(FL::compute_canyon_function(m, u0, u, z, FL::parameters::smoothing_solver(Symmetric_only())
+                                                  .discretization(FL::Smoothing_discretization::SYMMETRIC)));
+}
+
+TEST(Canyon, ZeroAreaTriangleGivesFiniteValues)
+{
+  auto soup = test_meshes::jittered_grid(6, 0.2);
+  soup.points.push_back({0.5, -0.5, 0.});
+  soup.points.push_back({1.5, -0.5, 0.});
+  soup.points.push_back({2.5, -0.5, 0.});
+  const std::size_t n = soup.points.size();
+  soup.triangles.push_back({n - 3, n - 2, n - 1});
+  Mesh m = test_meshes::to_mesh<Mesh>(soup);
+  auto u0 = scalar_map(m, "v:u0"), u = scalar_map(m, "v:u"), z = scalar_map(m, "v:z");
+  for(V v : m.vertices()) u0[v] = m.point(v).x() > 0.5 ? 1. : 0.;
+  FL::compute_canyon_function(m, u0, u, z, FL::parameters::measure_scale(14.));
+  for(V v : m.vertices()) { EXPECT_TRUE(std::isfinite(z[v])); EXPECT_TRUE(std::isfinite(u[v])); }
+  EXPECT_EQ(z[V(n - 1)], 1.); // documented: a vertex without area keeps z = 1
+}

@@ -1,0 +1,282 @@
+// Reading and writing the polylines text format (CGAL/Feature_lines/IO/polylines.h).
+#include <CGAL/Feature_lines/IO/polylines.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Simple_cartesian.h>
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstring>
+#include <iomanip>
+#include <limits>
+#include <list>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace FLIO = CGAL::Feature_lines::IO;
+typedef CGAL::Exact_predicates_inexact_constructions_kernel::Point_3 Point;
+typedef CGAL::Simple_cartesian<double>::Point_3 SC_point;
+typedef std::vector<std::vector<Point>> Polylines;
+
+namespace {
+
+bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof(double)) == 0; }
+
+template <class P>
+void expect_bitwise_equal(const std::vector<std::vector<P>>& a, const std::vector<std::vector<P>>& b)
+{
+  ASSERT_EQ(a.size(), b.size());
+  for(std::size_t i = 0; i < a.size(); ++i) {
+    ASSERT_EQ(a[i].size(), b[i].size()) << "polyline " << i;
+    for(std::size_t j = 0; j < a[i].size(); ++j)
+      for(int c = 0; c < 3; ++c)
+        EXPECT_TRUE(same_bits(a[i][j][c], b[i][j][c])) << "polyline " << i << " point " << j << " coordinate " << c
+                                                       << ": " << a[i][j][c] << " vs " << b[i][j][c];
+  }
+}
+
+template <class P>
+std::vector<std::vector<P>> round_trip(const std::vector<std::vector<P>>& in)
+{
+  std::stringstream ss;
+  EXPECT_TRUE(FLIO::write_polylines(ss, in));
+  std::vector<std::vector<P>> out;
+  EXPECT_TRUE(FLIO::read_polylines(ss, out)) << ss.str();
+  return out;
+}
+
+// Doubles that a 15-digit or locale-dependent writer would not give back.
+std::vector<double> hard_doubles()
+{
+  typedef std::numeric_limits<double> L;
+  return {0.1, 1. / 3., -2. / 3., 0., -0., 1e-300, -1e300, L::max(), L::lowest(), L::min(), L::denorm_min(),
+          -L::denorm_min(), L::epsilon(), 1 + L::epsilon(), 123456789.123456789, 3.141592653589793};
+}
+
+template <class P>
+std::vector<std::vector<P>> hard_polylines()
+{
+  const std::vector<double> d = hard_doubles();
+  std::vector<P> open, closed;
+  for(std::size_t i = 0; i + 2 < d.size(); ++i) open.emplace_back(d[i], d[i + 1], d[i + 2]);
+  closed = {P(0.1, 0.2, 0.3), P(1. / 3., 0., 1.), P(-0., 2. / 3., 1e-7), P(0.1, 0.2, 0.3)};
+  return {open, closed};
+}
+
+std::string temp_file(const std::string& name) { return ::testing::TempDir() + "feature_lines_test_io_" + name; }
+
+bool read_string(const std::string& text, Polylines& out)
+{
+  std::istringstream is(text);
+  return FLIO::read_polylines(is, out);
+}
+
+} // namespace
+
+TEST(WritePolylines, WritesOnePolylinePerLineAsCountThenCoordinates)
+{
+  Polylines in = {{Point(0, 0, 0), Point(1, 2, 3)}, {Point(0.5, -1, 0), Point(1, 1, 1), Point(0.5, -1, 0)}};
+  std::ostringstream os;
+  ASSERT_TRUE(FLIO::write_polylines(os, in));
+  EXPECT_EQ(os.str(), "2 0 0 0 1 2 3\n3 0.5 -1 0 1 1 1 0.5 -1 0\n");
+}
+
+TEST(WritePolylines, IgnoresTheStreamsPrecisionAndFlags)
+{
+  Polylines in = {{Point(1. / 3., 1000000, 0), Point(1, 2, 3)}};
+  std::ostringstream os;
+  os << std::setprecision(3) << std::fixed << std::showpos;
+  ASSERT_TRUE(FLIO::write_polylines(os, in));
+  EXPECT_EQ(os.str(), "2 0.33333333333333331 1000000 0 1 2 3\n");
+}
+
+TEST(WritePolylines, LowerPrecisionRoundsAndOutOfRangePrecisionIsClamped)
+{
+  Polylines in = {{Point(1. / 3., 2, 0), Point(1, 2, 3)}};
+  std::ostringstream three, zero, huge;
+  ASSERT_TRUE(FLIO::write_polylines(three, in, 3));
+  ASSERT_TRUE(FLIO::write_polylines(zero, in, 0));
+  ASSERT_TRUE(FLIO::write_polylines(huge, in, 1000));
+  EXPECT_EQ(three.str(), "2 0.333 2 0 1 2 3\n");
+  EXPECT_EQ(zero.str(), "2 0.3 2 0 1 2 3\n");
+  EXPECT_EQ(huge.str(), "2 0.33333333333333331 2 0 1 2 3\n");
+}
+
+TEST(WritePolylines, RefusesPolylinesWithFewerThanTwoPointsAndWritesNothing)
+{
+  for(const Polylines& in : {Polylines(1), Polylines{{Point(1, 2, 3)}},
+                             Polylines{{Point(0, 0, 0), Point(1, 1, 1)}, {Point(1, 2, 3)}}}) {
+    std::ostringstream os;
+    EXPECT_FALSE(FLIO::write_polylines(os, in));
+    EXPECT_EQ(os.str(), "");
+  }
+}
+
+TEST(WritePolylines, RefusesNonFiniteCoordinatesAndWritesNothing)
+{
+  for(double bad : {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity(),
+                    -std::numeric_limits<double>::infinity()}) {
+    Polylines in = {{Point(0, 0, 0), Point(1, 1, 1)}, {Point(0, 0, 0), Point(1, bad, 1)}};
+    std::ostringstream os;
+    EXPECT_FALSE(FLIO::write_polylines(os, in));
+    EXPECT_EQ(os.str(), "");
+  }
+}
+
+TEST(WritePolylines, FailsOnAFailedStream)
+{
+  std::ostringstream os;
+  os.setstate(std::ios::failbit);
+  EXPECT_FALSE(FLIO::write_polylines(os, Polylines{{Point(0, 0, 0), Point(1, 1, 1)}}));
+}
+
+TEST(RoundTrip, IsBitwiseExactForEpickPoints)
+{
+  const Polylines in = hard_polylines<Point>();
+  expect_bitwise_equal(round_trip(in), in);
+}
+
+TEST(RoundTrip, IsBitwiseExactForSimpleCartesianPoints)
+{
+  const std::vector<std::vector<SC_point>> in = hard_polylines<SC_point>();
+  expect_bitwise_equal(round_trip(in), in);
+}
+
+TEST(RoundTrip, KeepsClosedPolylinesClosed)
+{
+  const Polylines out = round_trip(hard_polylines<Point>());
+  ASSERT_EQ(out.size(), 2u);
+  EXPECT_NE(out[0].front(), out[0].back());
+  EXPECT_EQ(out[1].front(), out[1].back());
+  EXPECT_EQ(out[1].size(), 4u);
+}
+
+TEST(RoundTrip, KeepsAZeroLengthPolylineOfTwoEqualPoints)
+{
+  const Polylines in = {{Point(0.1, 0.2, 0.3), Point(0.1, 0.2, 0.3)}};
+  expect_bitwise_equal(round_trip(in), in);
+}
+
+TEST(RoundTrip, EmptyRangeWritesNothingAndReadsBackEmpty)
+{
+  std::stringstream ss;
+  ASSERT_TRUE(FLIO::write_polylines(ss, Polylines()));
+  EXPECT_EQ(ss.str(), "");
+  Polylines out = {{Point(1, 1, 1), Point(2, 2, 2)}};
+  ASSERT_TRUE(FLIO::read_polylines(ss, out));
+  EXPECT_TRUE(out.empty());
+}
+
+TEST(RoundTrip, AcceptsAnyRangeOfRanges)
+{
+  const std::vector<std::vector<Point>> a = {{Point(0, 0, 0), Point(1, 0, 0)}};
+  std::vector<std::list<Point>> in = {{Point(0, 0, 0), Point(1, 0, 0)}};
+  std::stringstream ss;
+  ASSERT_TRUE(FLIO::write_polylines(ss, in));
+  Polylines out;
+  ASSERT_TRUE(FLIO::read_polylines(ss, out));
+  expect_bitwise_equal(out, a);
+}
+
+TEST(ReadPolylines, SkipsBlankAndCommentLinesAndAcceptsAnyBlanksAndCrlf)
+{
+  Polylines out;
+  ASSERT_TRUE(read_string("# feature lines\n\n   \t\n  2\t0 0 0   1 1 1 \r\n  # indented comment\r\n"
+                          "3 1e-3 -2.5E+2 .5 1 2 3 4 5 6",
+                          out));
+  ASSERT_EQ(out.size(), 2u);
+  EXPECT_EQ(out[0][1], Point(1, 1, 1));
+  EXPECT_EQ(out[1][0], Point(1e-3, -250, 0.5));
+  EXPECT_EQ(out[1][2], Point(4, 5, 6));
+}
+
+TEST(ReadPolylines, ReplacesThePreviousContent)
+{
+  Polylines out = {{Point(9, 9, 9), Point(8, 8, 8)}, {Point(7, 7, 7), Point(6, 6, 6)}};
+  ASSERT_TRUE(read_string("2 0 0 0 1 1 1\n", out));
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_EQ(out[0][0], Point(0, 0, 0));
+}
+
+class MalformedInput : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(MalformedInput, ReturnsFalseAndLeavesTheOutputUnchanged)
+{
+  const Polylines before = {{Point(9, 9, 9), Point(8, 8, 8)}};
+  Polylines out = before;
+  EXPECT_FALSE(read_string(GetParam(), out));
+  expect_bitwise_equal(out, before);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    ReadPolylines, MalformedInput,
+    ::testing::Values("abc\n",                                   // not a number
+                      "2 0 0 0 1 1 x\n",                         // non-numeric coordinate
+                      "2 0 0 0 1 1 1x\n",                        // number followed by garbage in a token
+                      "2 0x1p3 0 0 1 1 1\n",                     // hexadecimal is not decimal
+                      "-1\n",                                    // negative count
+                      "-2 0 0 0 1 1 1\n",                        // negative count with points
+                      "2.0 0 0 0 1 1 1\n",                       // non-integer count
+                      "+2 0 0 0 1 1 1\n",                        // signed count
+                      "0\n",                                     // no point
+                      "1 0 0 0\n",                               // a single point is not a polyline
+                      "2 0 0 0 1 1\n",                           // missing coordinate
+                      "2 0 0 0\n",                               // missing point
+                      "2\n0 0 0 1 1 1\n",                        // a polyline spans one line only
+                      "2 0 0 0 1 1 1 7\n",                       // trailing number
+                      "2 0 0 0 1 1 1 # comment\n",               // trailing comment
+                      "2 nan 0 0 1 1 1\n",                       // NaN
+                      "2 0 inf 0 1 1 1\n",                       // infinity
+                      "2 0 0 -infinity 1 1 1\n",                 // infinity
+                      "2 1e400 0 0 1 1 1\n",                     // overflow
+                      "2 1e-400 0 0 1 1 1\n",                    // underflow
+                      "99999999999999999999 0 0 0 1 1 1\n",      // count overflows
+                      "1000000000000000000 0 0 0 1 1 1\n",       // absurd count: must not allocate it
+                      "2 0 0 0 1 1 1\nnot a polyline\n",         // a bad line after a good one
+                      "2 0 0 0 1 1 1\n3 0 0 0 1 1 1\n"));        // a short line after a good one
+
+TEST(ReadPolylines, FailsOnAFailedStream)
+{
+  std::istringstream is("2 0 0 0 1 1 1\n");
+  is.setstate(std::ios::failbit);
+  Polylines out;
+  EXPECT_FALSE(FLIO::read_polylines(is, out));
+}
+
+TEST(PolylinesFiles, RoundTripThroughAFileIsBitwiseExact)
+{
+  const std::string fname = temp_file("round_trip.polylines.txt");
+  const Polylines in = hard_polylines<Point>();
+  ASSERT_TRUE(FLIO::write_polylines(fname, in));
+  Polylines out;
+  ASSERT_TRUE(FLIO::read_polylines(fname, out));
+  expect_bitwise_equal(out, in);
+  std::remove(fname.c_str());
+}
+
+TEST(PolylinesFiles, ReadingANonExistentFileFails)
+{
+  Polylines out;
+  EXPECT_FALSE(FLIO::read_polylines(temp_file("does_not_exist.polylines.txt"), out));
+  EXPECT_FALSE(FLIO::read_polylines(std::string("/nonexistent_directory/x.polylines.txt"), out));
+}
+
+TEST(PolylinesFiles, WritingIntoANonExistentDirectoryFails)
+{
+  EXPECT_FALSE(FLIO::write_polylines(std::string("/nonexistent_directory/x.polylines.txt"),
+                                     Polylines{{Point(0, 0, 0), Point(1, 1, 1)}}));
+}
+
+TEST(PolylinesFiles, RefusedPolylinesLeaveAnExistingFileUntouched)
+{
+  const std::string fname = temp_file("untouched.polylines.txt");
+  const Polylines good = {{Point(0, 0, 0), Point(1, 1, 1)}};
+  ASSERT_TRUE(FLIO::write_polylines(fname, good));
+  EXPECT_FALSE(FLIO::write_polylines(fname, Polylines{{Point(1, 2, 3)}}));
+  Polylines out;
+  ASSERT_TRUE(FLIO::read_polylines(fname, out));
+  expect_bitwise_equal(out, good);
+  std::remove(fname.c_str());
+}
