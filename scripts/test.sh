@@ -3,6 +3,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
-cmake -S . -B build-test -DCMAKE_BUILD_TYPE=Debug -DFEATURE_LINES_DATA_DIR="$PWD/data" >/dev/null
+cmake -S . -B build-test -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g" \
+  -DCGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE=TRUE -DFEATURE_LINES_DATA_DIR="$PWD/data" >/dev/null
 cmake --build build-test -j2
 ctest --test-dir build-test --output-on-failure -j2

@@ -1,34 +1,231 @@
-// The command-line tool. For now: reads a mesh and summarizes its measure functions.
-#include <CGAL/Feature_lines/measure_functions.h>
+// feature_lines: the command-line tool of the package.
+//
+//   feature_lines INPUT [-o OUT.polylines.txt] [--measure normals|mean|gaussian|contour|view|lightness|scalar:NAME]
+//                 [--camera X,Y,Z] [--alpha A] [--beta B] [--gamma G] [--epsilon E] [--time-step T]
+//                 [--iterations N] [--roi R] [--saliency S] [--refinement F] [--canyon-out MESH.ply] [--quiet]
+//
+// Reads any mesh CGAL::IO::read_polygon_mesh reads (OFF, OBJ, PLY, STL, ...), triangulates polygon
+// faces, detects the feature lines and writes them in CGAL's polylines format.
+#include <CGAL/Feature_lines/IO/polylines.h>
+#include <CGAL/Feature_lines/detect_feature_lines.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/bbox.h>
+#include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 
-#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <fstream>
 #include <iostream>
+#include <map>
+#include <optional>
+#include <sstream>
+#include <string>
 
 typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
 typedef CGAL::Surface_mesh<K::Point_3> Mesh;
+typedef Mesh::Vertex_index Vertex;
+namespace FL = CGAL::Feature_lines;
+
+namespace {
+
+struct Usage_error : std::runtime_error { using std::runtime_error::runtime_error; };
+
+const char* usage =
+    "usage: feature_lines INPUT [-o OUT.polylines.txt] [--measure mean|gaussian|contour|view|lightness|scalar:NAME]\n"
+    "                     [--camera X,Y,Z] [--alpha A] [--beta B] [--gamma G] [--epsilon E] [--time-step T]\n"
+    "                     [--iterations N] [--roi R] [--saliency S] [--refinement F] [--canyon-out MESH.ply] [--quiet]\n"
+    "  --measure: u0 (default normals); --refinement: internal subdivision to a mean edge of F x bbox diagonal (0: off)\n";
+
+struct Options
+{
+  std::string input, output, measure = "normals", canyon_out;
+  std::optional<K::Point_3> camera;
+  std::map<std::string, double> numbers; // --alpha etc.
+  bool quiet = false;
+};
+
+double parse_number(const std::string& option, const std::string& text)
+{
+  std::size_t used = 0;
+  double x = 0.;
+  try { x = std::stod(text, &used); } catch(const std::exception&) { used = 0; }
+  if(used != text.size() || text.empty()) throw Usage_error("option " + option + " expects a number, got '" + text + "'");
+  return x;
+}
+
+K::Point_3 parse_point(const std::string& text)
+{
+  std::stringstream ss(text);
+  std::string a, b, c, rest;
+  if(!std::getline(ss, a, ',') || !std::getline(ss, b, ',') || !std::getline(ss, c, ',') || std::getline(ss, rest))
+    throw Usage_error("option --camera expects X,Y,Z, got '" + text + "'");
+  return K::Point_3(parse_number("--camera", a), parse_number("--camera", b), parse_number("--camera", c));
+}
+
+Options parse(int argc, char** argv)
+{
+  Options o;
+  const std::map<std::string, std::string> numeric = {
+      {"--alpha", "alpha"}, {"--beta", "beta"}, {"--gamma", "gamma"}, {"--epsilon", "epsilon"},
+      {"--time-step", "time_step"}, {"--iterations", "iterations"}, {"--roi", "roi"}, {"--saliency", "saliency"},
+      {"--refinement", "refinement"}};
+  for(int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto value = [&]() -> std::string {
+      if(i + 1 >= argc) throw Usage_error("option " + a + " expects a value");
+      return argv[++i];
+    };
+    if(a == "-o" || a == "--output") o.output = value();
+    else if(a == "--measure") o.measure = value();
+    else if(a == "--camera") o.camera = parse_point(value());
+    else if(a == "--canyon-out") o.canyon_out = value();
+    else if(a == "--quiet" || a == "-q") o.quiet = true;
+    else if(a == "-h" || a == "--help") { std::cout << usage; std::exit(0); }
+    else if(numeric.count(a)) o.numbers[numeric.at(a)] = parse_number(a, value());
+    else if(!a.empty() && a[0] == '-') throw Usage_error("unknown option " + a);
+    else if(o.input.empty()) o.input = a;
+    else throw Usage_error("more than one input file: '" + o.input + "' and '" + a + "'");
+  }
+  if(o.input.empty()) throw Usage_error("no input file");
+  if(o.numbers.count("iterations")) {
+    const double n = o.numbers["iterations"];
+    if(!(n >= 0 && n <= 1e6 && n == std::floor(n))) throw Usage_error("--iterations expects a non-negative integer");
+  }
+  const std::string m = o.measure;
+  if(m != "normals" && m != "mean" && m != "gaussian" && m != "contour" && m != "view" && m != "lightness" && m.rfind("scalar:", 0) != 0)
+    throw Usage_error("unknown measure '" + m + "'");
+  if(o.output.empty()) {
+    std::string stem = o.input.substr(o.input.find_last_of("/\\") + 1);
+    stem = stem.substr(0, stem.find_last_of('.'));
+    o.output = stem + ".polylines.txt";
+  }
+  return o;
+}
+
+Mesh read_mesh(const std::string& path)
+{
+  Mesh mesh;
+  const std::string ext = path.substr(path.find_last_of('.') + 1);
+  std::ifstream probe(path);
+  if(!probe) throw std::runtime_error("cannot open '" + path + "'");
+  const bool ok = (ext == "ply" || ext == "PLY") ? CGAL::IO::read_PLY(path, mesh) : CGAL::IO::read_polygon_mesh(path, mesh);
+  if(!ok) throw std::runtime_error("cannot read a polygon mesh from '" + path + "' (unknown format or invalid mesh)");
+  if(mesh.number_of_faces() == 0) throw std::runtime_error("'" + path + "' has no faces");
+  if(!CGAL::is_triangle_mesh(mesh) && !CGAL::Polygon_mesh_processing::triangulate_faces(mesh))
+    throw std::runtime_error("'" + path + "' has polygon faces that could not be triangulated");
+  return mesh;
+}
+
+// z as a white (1) to red (0) ramp and as a scalar "canyon" property, in a PLY file.
+void write_canyon_mesh(const Mesh& mesh, Mesh::Property_map<Vertex, double> z, const std::string& path)
+{
+  Mesh out = mesh;
+  auto color = out.add_property_map<Vertex, CGAL::IO::Color>("v:color").first;
+  auto canyon = out.add_property_map<Vertex, float>("v:canyon").first;
+  for(Vertex v : out.vertices()) {
+    const double t = std::clamp(z[v], 0., 1.);
+    const auto g = static_cast<unsigned char>(255 * t);
+    color[v] = CGAL::IO::Color(255, g, g);
+    canyon[v] = float(z[v]);
+  }
+  std::ofstream os(path, std::ios::binary);
+  if(!os || !CGAL::IO::write_PLY(os, out) || !os.flush()) throw std::runtime_error("cannot write '" + path + "'");
+}
+
+template <class NP>
+std::vector<std::vector<K::Point_3> > detect(const Mesh& mesh, const Options& o, const NP& np)
+{
+  std::vector<std::vector<K::Point_3> > lines;
+  if(o.measure.rfind("scalar:", 0) == 0) {
+    const std::string name = o.measure.substr(7);
+    auto d = mesh.property_map<Vertex, double>("v:" + name);
+    auto f = mesh.property_map<Vertex, float>("v:" + name);
+    if(d.second) FL::detect_feature_lines(mesh, std::back_inserter(lines), np.vertex_measure_map(d.first));
+    else if(f.second) FL::detect_feature_lines(mesh, std::back_inserter(lines), np.vertex_measure_map(f.first));
+    else throw std::runtime_error("the input has no floating-point vertex property '" + name + "'");
+    return lines;
+  }
+  const std::map<std::string, FL::Measure> measures = {{"normals", FL::Measure::NORMALS}, {"mean", FL::Measure::MEAN_CURVATURE},
+      {"gaussian", FL::Measure::GAUSSIAN_CURVATURE}, {"contour", FL::Measure::CONTOUR},
+      {"view", FL::Measure::VIEW_ALIGNMENT}, {"lightness", FL::Measure::LIGHTNESS}};
+  const FL::Measure m = measures.at(o.measure);
+  if(m == FL::Measure::LIGHTNESS) {
+    auto colors = mesh.property_map<Vertex, CGAL::IO::Color>("v:color");
+    if(!colors.second) throw std::runtime_error("the lightness measure needs vertex colours (PLY or COFF input)");
+    FL::detect_feature_lines(mesh, std::back_inserter(lines), np.measure(m).vertex_color_map(colors.first));
+  } else {
+    FL::detect_feature_lines(mesh, std::back_inserter(lines), np.measure(m));
+  }
+  return lines;
+}
+
+// Writes to a temporary file first so that a failure leaves no partial output behind.
+void write_lines(const std::vector<std::vector<K::Point_3> >& lines, const std::string& path)
+{
+  const std::string tmp = path + ".tmp";
+  if(!FL::IO::write_polylines(tmp, lines) || std::rename(tmp.c_str(), path.c_str()) != 0) {
+    std::remove(tmp.c_str());
+    throw std::runtime_error("cannot write '" + path + "'");
+  }
+}
+
+K::Point_3 default_camera(const Mesh& mesh)
+{
+  const auto box = CGAL::Polygon_mesh_processing::bbox(mesh);
+  const double d = std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
+                             CGAL::square(box.zmax() - box.zmin()));
+  return K::Point_3(0.5 * (box.xmin() + box.xmax()), 0.5 * (box.ymin() + box.ymax()), box.zmax() + 2 * d);
+}
+
+} // namespace
 
 int main(int argc, char** argv)
 {
-  if(argc < 2) { std::cerr << "usage: feature_lines INPUT\n"; return 2; }
-  Mesh mesh;
-  if(!CGAL::IO::read_polygon_mesh(argv[1], mesh) || mesh.is_empty()) {
-    std::cerr << "feature_lines: cannot read a mesh from '" << argv[1] << "'\n";
-    return 1;
-  }
-  auto h = mesh.add_property_map<Mesh::Vertex_index, double>("v:mean_curvature", 0.).first;
   try {
-    CGAL::Feature_lines::compute_mean_curvature(mesh, h);
+    const Options o = parse(argc, argv);
+    const auto t0 = std::chrono::steady_clock::now();
+    Mesh mesh = read_mesh(o.input);
+    auto z = mesh.add_property_map<Vertex, double>("v:feature_lines_canyon", 1.).first;
+    auto number = [&](const char* key, double fallback) { return o.numbers.count(key) ? o.numbers.at(key) : fallback; };
+    const FL::internal::Canyon_parameters defaults;
+    const FL::internal::Valley_options valley_defaults;
+    const bool quiet = o.quiet;
+    auto np = FL::parameters::alpha(number("alpha", defaults.alpha))
+                  .beta(number("beta", defaults.beta))
+                  .gamma(number("gamma", defaults.gamma))
+                  .epsilon(number("epsilon", defaults.epsilon))
+                  .time_step(number("time_step", defaults.time_step))
+                  .number_of_iterations(unsigned(number("iterations", 20)))
+                  .roi_threshold(number("roi", valley_defaults.roi_threshold))
+                  .saliency_threshold(number("saliency", valley_defaults.saliency_threshold))
+                  .refinement(number("refinement", 0.01))
+                  .camera_position(o.camera ? *o.camera : default_camera(mesh))
+                  .vertex_canyon_map(z)
+                  .verbose(!quiet)
+                  .visitor([quiet](std::size_t k, double change) {
+                    if(!quiet) std::cerr << "\riteration " << k << ", max |dz| = " << change << "   " << std::flush;
+                    return true;
+                  });
+    const auto lines = detect(mesh, o, np);
+    if(!quiet) std::cerr << "\n";
+    write_lines(lines, o.output);
+    if(!o.canyon_out.empty()) write_canyon_mesh(mesh, z, o.canyon_out);
+    double length = 0.;
+    for(const auto& l : lines)
+      for(std::size_t i = 1; i < l.size(); ++i) length += std::sqrt(CGAL::squared_distance(l[i - 1], l[i]));
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if(!quiet)
+      std::cout << o.input << ": " << mesh.number_of_vertices() << " vertices, " << lines.size()
+                << " feature lines, total length " << length << ", " << seconds << " s; wrote " << o.output << "\n";
+    return 0;
+  } catch(const Usage_error& e) {
+    std::cerr << "feature_lines: " << e.what() << "\n" << usage;
+    return 2;
   } catch(const std::exception& e) {
     std::cerr << "feature_lines: " << e.what() << "\n";
     return 1;
   }
-  double lo = 1e300, hi = -1e300;
-  for(auto v : mesh.vertices()) { lo = (std::min)(lo, h[v]); hi = (std::max)(hi, h[v]); }
-  std::cout << mesh.number_of_vertices() << " vertices, " << mesh.number_of_faces()
-            << " faces, mean curvature in [" << lo << ", " << hi << "]\n";
-  return 0;
 }

@@ -108,8 +108,29 @@ TEST(Canyon, DefaultIterativeSolversReachTheDirectSolution)
   FL::Canyon_function_stepper<Mesh> iterative(m, u0, np);
   FL::Canyon_function_stepper<Mesh, Direct_solver, Direct_solver> direct(m, u0, np);
   for(int i = 0; i < 10; ++i) { iterative.step(); direct.step(); }
-  EXPECT_LT((iterative.solver().canyon() - direct.solver().canyon()).cwiseAbs().maxCoeff(), 1e-7);
-  EXPECT_LT((iterative.solver().smoothed() - direct.solver().smoothed()).cwiseAbs().maxCoeff(), 1e-7);
+  // relative residual 1e-8 per solve (Adaptive_sparse_solver's default tolerance)
+  EXPECT_LT((iterative.solver().canyon() - direct.solver().canyon()).cwiseAbs().maxCoeff(), 1e-6);
+  const double u_max = direct.solver().smoothed().cwiseAbs().maxCoeff();
+  EXPECT_LT((iterative.solver().smoothed() - direct.solver().smoothed()).cwiseAbs().maxCoeff(), 1e-6 * u_max);
+}
+
+TEST(Canyon, AdaptiveSolverFallsBackToAFactorizationWhenKrylovStalls)
+{
+  Mesh m = test_meshes::to_mesh<Mesh>(test_meshes::icosphere(3));
+  auto u0 = step_measure(m);
+  FL::Adaptive_sparse_solver stalling;
+  stalling.set_max_krylov_iterations(1); // forces the switch at the first solve
+  stalling.set_tolerance(1e-14);
+  auto np = FL::parameters::measure_scale(14.).beta(50.);
+  FL::Canyon_function_stepper<Mesh, FL::Adaptive_sparse_solver, FL::Adaptive_sparse_solver> adaptive(
+      m, u0, np.smoothing_solver(stalling).canyon_solver(FL::Adaptive_sparse_solver()));
+  FL::Canyon_function_stepper<Mesh, Direct_solver, Direct_solver> direct(m, u0, np);
+  for(int i = 0; i < 5; ++i) { adaptive.step(); direct.step(); }
+  EXPECT_TRUE(stalling.uses_factorization());
+  EXPECT_FALSE(stalling.is_symmetric()); // told by the PAPER u-system: SparseLU, not LDLT
+  const double u_max = direct.solver().smoothed().cwiseAbs().maxCoeff();
+  EXPECT_LT((adaptive.solver().smoothed() - direct.solver().smoothed()).cwiseAbs().maxCoeff(), 1e-8 * u_max);
+  EXPECT_LT((adaptive.solver().canyon() - direct.solver().canyon()).cwiseAbs().maxCoeff(), 1e-6);
 }
 
 TEST(Canyon, ScaledZMatrixIsSymmetricAndDiagonallyDominant_SymmetricUMatrixIsSPD)

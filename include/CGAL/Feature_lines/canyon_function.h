@@ -8,6 +8,7 @@
 #define CGAL_FEATURE_LINES_CANYON_FUNCTION_H
 
 #include <CGAL/Feature_lines/named_parameters.h>
+#include <CGAL/Feature_lines/internal/Adaptive_solver.h>
 #include <CGAL/Feature_lines/internal/Ambrosio_tortorelli.h>
 #include <CGAL/Feature_lines/internal/Discrete_geometry.h>
 #include <CGAL/Feature_lines/internal/measure_channels.h>
@@ -31,35 +32,13 @@ namespace Feature_lines {
 constexpr double default_edge_length_unit = 0.07;
 
 /// \ingroup PkgFeatureLinesCanyon
-/// Jacobi preconditioner. A distinct type from `Eigen::DiagonalPreconditioner` on purpose:
-/// `CGAL::Eigen_solver_traits<Eigen::BiCGSTAB<M>>` (default preconditioner) is a specialization
-/// without `factor()`.
-struct Jacobi_preconditioner : Eigen::DiagonalPreconditioner<double>
-{
-};
-
+/// Default solver of the u-system (3.10): see `Adaptive_sparse_solver`.
+typedef Adaptive_sparse_solver Default_smoothing_solver;
 /// \ingroup PkgFeatureLinesCanyon
-/// Default solver of the u-system (3.10): BiCGSTAB with a Jacobi preconditioner, started from u^n.
-typedef CGAL::Eigen_solver_traits<Eigen::BiCGSTAB<Eigen::SparseMatrix<double>, Jacobi_preconditioner> >
-    Default_smoothing_solver;
-/// \ingroup PkgFeatureLinesCanyon
-/// Default solver of the z-system (3.11), symmetric positive definite once scaled by A_M:
-/// conjugate gradients with a Jacobi preconditioner, started from z^n.
-typedef CGAL::Eigen_solver_traits<
-    Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper, Jacobi_preconditioner> >
-    Default_canyon_solver;
+/// Default solver of the z-system (3.11), symmetric positive definite once scaled by A_M.
+typedef Adaptive_sparse_solver Default_canyon_solver;
 
 namespace internal {
-
-inline constexpr double default_solver_tolerance = 1e-10;
-
-template <class Solver> // iterative Eigen solvers: Eigen's default tolerance (machine epsilon) is needlessly strict
-auto set_default_tolerance(Solver& s, double tol, int) -> decltype(s.solver().setTolerance(tol), void())
-{
-  s.solver().setTolerance(tol);
-}
-template <class Solver>
-void set_default_tolerance(Solver&, double, long) {}
 
 template <class NP>
 Canyon_parameters canyon_parameters(const NP& np)
@@ -94,8 +73,7 @@ typename Get_system_solver<NP, Tag, Default>::type system_solver(const NP& np, T
   using parameters::get_parameter;
   if(parameters::is_default_parameter<NP, Tag>::value &&
      parameters::is_default_parameter<NP, CGAL::internal_np::sparse_linear_solver_t>::value) {
-    Default s; // a fresh solver with a tolerance suited to these well-conditioned systems
-    set_default_tolerance(s, default_solver_tolerance, 0);
+    Default s; // a fresh solver: copies of solver traits share their state
     return choose_parameter(get_parameter(np, tag), choose_parameter(get_parameter(np, CGAL::internal_np::sparse_linear_solver), s));
   }
   return choose_parameter(get_parameter(np, tag),

@@ -72,6 +72,8 @@ public:
     if(p_.discretization == Smoothing_discretization::PAPER && u_system_.stores_lower_triangle_only())
       throw std::invalid_argument("CGAL::Feature_lines: the paper's u-system (3.10) is not symmetric; "
                                   "its solver must not be a symmetric-only solver");
+    declare_symmetry(u_system_.solver(), p_.discretization == Smoothing_discretization::SYMMETRIC, 0);
+    declare_symmetry(z_system_.solver(), true, 0);
     cache_face_positions();
   }
 
@@ -108,6 +110,12 @@ public:
 
 private:
   double inverse(double a) const { return a > 0 ? 1. / a : 0.; }
+
+  template <class Solver> // solvers that can be told whether the system is symmetric
+  static auto declare_symmetry(Solver& s, bool symmetric, int) -> decltype(s.set_symmetric(symmetric), void())
+  { s.set_symmetric(symmetric); }
+  template <class Solver>
+  static void declare_symmetry(Solver&, bool, long) {}
 
   void cache_face_positions()
   {

@@ -1,0 +1,145 @@
+// Copyright (c) 2026 CGAL Feature Lines contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The default solver of systems (3.10)/(3.11): a model of SparseLinearAlgebraWithFactorTraits_d
+// that tries a Jacobi-preconditioned Krylov method started from the previous iterate (a few
+// iterations on well-shaped meshes) and switches for good to a sparse factorization, whose
+// symbolic analysis is done once, when the Krylov method stalls (slivers make the cotangent
+// Laplacian ill-conditioned).
+
+#ifndef CGAL_FEATURE_LINES_INTERNAL_ADAPTIVE_SOLVER_H
+#define CGAL_FEATURE_LINES_INTERNAL_ADAPTIVE_SOLVER_H
+
+#include <CGAL/Eigen_matrix.h>
+#include <CGAL/Eigen_sparse_matrix.h>
+#include <CGAL/Eigen_vector.h>
+
+#include <Eigen/IterativeLinearSolvers>
+#include <Eigen/SparseCholesky>
+#include <Eigen/SparseLU>
+
+#include <memory>
+
+namespace CGAL {
+namespace Feature_lines {
+
+/// \ingroup PkgFeatureLinesCanyon
+/// Jacobi preconditioner. A distinct type from `Eigen::DiagonalPreconditioner` on purpose:
+/// `CGAL::Eigen_solver_traits<Eigen::BiCGSTAB<M>>` (default preconditioner) is a specialization
+/// without `factor()`.
+struct Jacobi_preconditioner : Eigen::DiagonalPreconditioner<double>
+{
+};
+
+/*!
+ * \ingroup PkgFeatureLinesCanyon
+ * \brief The default solver of both systems, a model of `SparseLinearAlgebraWithFactorTraits_d`.
+ *
+ * It solves with conjugate gradients (symmetric systems) or BiCGSTAB (the paper's u-system),
+ * preconditioned by the diagonal and started from the previous solution, to a relative residual
+ * of `tolerance()`. If that does not converge within `max_krylov_iterations()` iterations, it switches
+ * for the rest of its life to `Eigen::SimplicialLDLT` (symmetric) or `Eigen::SparseLU`, analysing the
+ * sparsity pattern once and refactorizing the values at each call of `factor()`.
+ * Copies share their state, as copies of `CGAL::Eigen_solver_traits` do.
+ */
+class Adaptive_sparse_solver
+{
+public:
+  typedef double NT;
+  typedef CGAL::Eigen_sparse_matrix<double> Matrix;
+  typedef CGAL::Eigen_vector<double> Vector;
+  typedef Eigen::SparseMatrix<double> EigenType;
+
+  Adaptive_sparse_solver() : state_(std::make_shared<State>()) {}
+
+  /// declares the systems to come symmetric (default) or not.
+  void set_symmetric(bool symmetric) { state_->symmetric = symmetric; }
+  bool is_symmetric() const { return state_->symmetric; }
+  /// true once the solver has switched to a factorization.
+  bool uses_factorization() const { return state_->direct; }
+  void set_tolerance(double t) { state_->tolerance = t; }
+  double tolerance() const { return state_->tolerance; }
+  void set_max_krylov_iterations(int n) { state_->max_iterations = n; }
+  int max_krylov_iterations() const { return state_->max_iterations; }
+
+  bool factor(const Matrix& A, NT& D)
+  {
+    D = 1;
+    State& s = *state_;
+    s.matrix = &A.eigen_object();
+    if(s.direct) return factorize();
+    if(s.symmetric) {
+      s.cg.setTolerance(s.tolerance);
+      s.cg.setMaxIterations(s.max_iterations);
+      s.cg.compute(*s.matrix);
+      return s.cg.info() == Eigen::Success;
+    }
+    s.bicgstab.setTolerance(s.tolerance);
+    s.bicgstab.setMaxIterations(s.max_iterations);
+    s.bicgstab.compute(*s.matrix);
+    return s.bicgstab.info() == Eigen::Success;
+  }
+
+  /// solves with the matrix of the last `factor()`; `X` is the starting guess on input.
+  bool linear_solver(const Vector& B, Vector& X)
+  {
+    State& s = *state_;
+    if(!s.direct) {
+      const Eigen::VectorXd guess = X;
+      Eigen::VectorXd x = s.symmetric ? Eigen::VectorXd(s.cg.solveWithGuess(B, guess))
+                                      : Eigen::VectorXd(s.bicgstab.solveWithGuess(B, guess));
+      const bool ok = s.symmetric ? s.cg.info() == Eigen::Success : s.bicgstab.info() == Eigen::Success;
+      if(ok && x.allFinite()) {
+        X = x;
+        return true;
+      }
+      s.direct = true; // stalled: factorize from now on
+      if(!factorize()) return false;
+    }
+    X = s.symmetric ? Eigen::VectorXd(s.ldlt.solve(B)) : Eigen::VectorXd(s.lu.solve(B));
+    return s.symmetric ? s.ldlt.info() == Eigen::Success : s.lu.info() == Eigen::Success;
+  }
+
+  /// Solves A X = B at once.
+  bool linear_solver(const Matrix& A, const Vector& B, Vector& X, NT& D)
+  {
+    return factor(A, D) && linear_solver(B, X);
+  }
+
+private:
+  bool factorize()
+  {
+    State& s = *state_;
+    if(s.analysed_nonzeros != s.matrix->nonZeros() || s.analysed_size != s.matrix->rows()) {
+      if(s.symmetric) s.ldlt.analyzePattern(*s.matrix);
+      else s.lu.analyzePattern(*s.matrix);
+      s.analysed_nonzeros = s.matrix->nonZeros();
+      s.analysed_size = s.matrix->rows();
+    }
+    if(s.symmetric) {
+      s.ldlt.factorize(*s.matrix);
+      return s.ldlt.info() == Eigen::Success;
+    }
+    s.lu.factorize(*s.matrix);
+    return s.lu.info() == Eigen::Success;
+  }
+
+  struct State
+  {
+    bool symmetric = true, direct = false;
+    double tolerance = 1e-8;
+    int max_iterations = 200;
+    const EigenType* matrix = nullptr;
+    Eigen::Index analysed_nonzeros = -1, analysed_size = -1;
+    Eigen::ConjugateGradient<EigenType, Eigen::Lower | Eigen::Upper, Jacobi_preconditioner> cg;
+    Eigen::BiCGSTAB<EigenType, Jacobi_preconditioner> bicgstab;
+    Eigen::SimplicialLDLT<EigenType> ldlt;
+    Eigen::SparseLU<EigenType, Eigen::COLAMDOrdering<int> > lu;
+  };
+  std::shared_ptr<State> state_;
+};
+
+} // namespace Feature_lines
+} // namespace CGAL
+
+#endif

@@ -1,0 +1,130 @@
+// Copyright (c) 2026 CGAL Feature Lines contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The measure u0 of detect_feature_lines(): a built-in one or a user map, with its default scale.
+
+#ifndef CGAL_FEATURE_LINES_INTERNAL_PIPELINE_MEASURE_H
+#define CGAL_FEATURE_LINES_INTERNAL_PIPELINE_MEASURE_H
+
+#include <CGAL/Feature_lines/canyon_function.h>
+#include <CGAL/Feature_lines/measure_functions.h>
+#include <CGAL/Feature_lines/named_parameters.h>
+#include <CGAL/Feature_lines/internal/refinement.h>
+
+#include <stdexcept>
+
+namespace CGAL {
+namespace Feature_lines {
+
+/// \ingroup PkgFeatureLinesMeasures
+/// The built-in measures u0 of `detect_feature_lines()` (§5.1).
+enum class Measure {
+  MEAN_CURVATURE,     ///< (3.7), the paper's default, for creases, ridges and valleys
+  GAUSSIAN_CURVATURE, ///< angle defect over mixed area
+  CONTOUR,            ///< contour intensity (5.1) for `camera_position`
+  VIEW_ALIGNMENT,     ///< n·v̂ (5.2) for `camera_position`: suggestive-like lines
+  LIGHTNESS,          ///< CIE L* of the `vertex_color_map`: colour edges
+  NORMALS             ///< the unit vertex normals as a 3-channel measure (Ambrosio–Tortorelli on the normal field): creases, robust to noise
+};
+
+namespace internal {
+
+struct Pipeline_measure
+{
+  Eigen::MatrixXd values; // scaled u0, one row per vertex
+  double scale;           // the factor applied to the measure's own values
+};
+
+template <class NP>
+Vec3 camera_from_parameters(const NP& np, const char* measure)
+{
+  if constexpr(parameters::is_default_parameter<NP, internal_np::camera_position_t>::value) {
+    throw std::invalid_argument(std::string("CGAL::Feature_lines::detect_feature_lines: the ") + measure +
+                                " measure needs a camera_position");
+  } else {
+    return to_vec3(parameters::get_parameter(np, internal_np::camera_position));
+  }
+}
+
+template <class Geometry, class NP>
+std::vector<double> lightness_from_parameters(const Geometry& g, const NP& np)
+{
+  if constexpr(parameters::is_default_parameter<NP, CGAL::internal_np::vertex_color_map_t>::value) {
+    throw std::invalid_argument("CGAL::Feature_lines::detect_feature_lines: the lightness measure needs a vertex_color_map");
+  } else {
+    const auto colors = parameters::get_parameter(np, CGAL::internal_np::vertex_color_map);
+    std::vector<double> l(g.number_of_vertices());
+    for(std::size_t i = 0; i < l.size(); ++i) {
+      const auto c = get(colors, g.vertex_handles[i]);
+      l[i] = cie_lightness(color_channel(c, 0) / 255., color_channel(c, 1) / 255., color_channel(c, 2) / 255.);
+    }
+    return l;
+  }
+}
+
+// u0 on `g` (the geometry iterated on); `input` is the geometry of the user's mesh and `refinement`
+// (null if none) maps it to `g`. Measures read from user data are interpolated, geometric ones are
+// computed on `g` itself.
+template <class Geometry, class InputGeometry, class NP>
+Pipeline_measure pipeline_measure(const Geometry& g, const InputGeometry& input, const Refinement* refinement,
+                                  const NP& np, double unit)
+{
+  const double h = unit > 0 ? unit : g.mean_edge_length; // the internal mean edge length
+  auto on_g = [&](const Eigen::MatrixXd& at_input) { return refinement ? refinement->interpolate(at_input) : at_input; };
+  if constexpr(!parameters::is_default_parameter<NP, internal_np::vertex_measure_map_t>::value) {
+    const double s = measure_scale(np, 1.);
+    return {on_g(read_measure(input, parameters::get_parameter(np, internal_np::vertex_measure_map), s)), s};
+  } else {
+    const Measure m = parameters::choose_parameter(parameters::get_parameter(np, internal_np::measure), Measure::NORMALS);
+    if(m == Measure::NORMALS) {
+      const double s = measure_scale(np, 0.5 / h);
+      Eigen::MatrixXd values(Eigen::Index(g.number_of_vertices()), 3);
+      for(std::size_t i = 0; i < g.number_of_vertices(); ++i) values.row(Eigen::Index(i)) = s * g.vertex_normal[i].transpose();
+      return {values, s};
+    }
+    std::vector<double> v;
+    double s = 1.;
+    switch(m) {
+      case Measure::MEAN_CURVATURE: v = g.mean_curvature(); break;
+      case Measure::GAUSSIAN_CURVATURE: v = g.gaussian_curvature(); s = h; break;
+      case Measure::CONTOUR: {
+        const double delta = parameters::choose_parameter(parameters::get_parameter(np, internal_np::contour_threshold),
+                                                          default_contour_threshold());
+        if(!(delta > 0 && delta <= 1))
+          throw std::invalid_argument("CGAL::Feature_lines::detect_feature_lines: contour_threshold must be in (0, 1]");
+        v = contour_intensity(g, camera_from_parameters(np, "contour"), delta);
+        s = 1. / h;
+        break;
+      }
+      case Measure::VIEW_ALIGNMENT: v = view_alignment(g, camera_from_parameters(np, "view alignment")); s = 1. / h; break;
+      case Measure::LIGHTNESS: {
+        const std::vector<double> l = lightness_from_parameters(input, np);
+        const Eigen::MatrixXd at_g = on_g(Eigen::Map<const Eigen::VectorXd>(l.data(), Eigen::Index(l.size())));
+        v.assign(at_g.data(), at_g.data() + at_g.size());
+        s = 1. / (25. * h);
+        break;
+      }
+      case Measure::NORMALS: break;
+    }
+    s = measure_scale(np, s);
+    Eigen::MatrixXd values = Eigen::Map<const Eigen::VectorXd>(v.data(), Eigen::Index(v.size())) * s;
+    if(!values.allFinite())
+      throw std::invalid_argument("CGAL::Feature_lines::detect_feature_lines: the measure has a NaN or infinite value");
+    return {values, s};
+  }
+}
+
+template <class Geometry, class AT, class NP>
+void write_pipeline_outputs(const Geometry& g, const AT& at, double scale, const NP& np)
+{
+  if constexpr(!parameters::is_default_parameter<NP, internal_np::vertex_canyon_map_t>::value)
+    write_rows(g, Eigen::MatrixXd(at.canyon()), parameters::get_parameter(np, internal_np::vertex_canyon_map));
+  if constexpr(!parameters::is_default_parameter<NP, internal_np::vertex_smoothed_map_t>::value)
+    write_rows(g, Eigen::MatrixXd(at.smoothed() / scale), parameters::get_parameter(np, internal_np::vertex_smoothed_map));
+}
+
+} // namespace internal
+} // namespace Feature_lines
+} // namespace CGAL
+
+#endif

@@ -1,0 +1,251 @@
+// detect_feature_lines: the whole pipeline on meshes with known feature lines.
+#include <CGAL/Feature_lines/IO/polylines.h>
+#include <CGAL/Feature_lines/detect_feature_lines.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polyhedron_3.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <set>
+
+#include "cad_meshes.h"
+#include "quality_metrics.h"
+#include "test_meshes.h"
+
+namespace FL = CGAL::Feature_lines;
+typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
+typedef CGAL::Surface_mesh<K::Point_3> Mesh;
+typedef CGAL::Polyhedron_3<K> Polyhedron;
+typedef std::vector<std::vector<K::Point_3> > Lines;
+
+namespace {
+
+template <class TM, class NP = FL::parameters::Default_named_parameters>
+Lines detect(const TM& m, const NP& np = FL::parameters::default_values())
+{
+  Lines lines;
+  FL::detect_feature_lines(m, std::back_inserter(lines), np);
+  return lines;
+}
+
+// Precision and recall of the default detector on a generated CAD mesh, clean or noisy.
+quality::Scores cad_scores(const cad_meshes::Cad_mesh& cad, double noise, Lines* out = nullptr)
+{
+  Mesh m = test_meshes::to_mesh<Mesh>(cad.soup);
+  const Mesh clean = m;
+  if(noise > 0) quality::add_gaussian_noise(m, noise, 3);
+  const quality::Crease_truth truth = quality::crease_ground_truth(clean);
+  const quality::Protocol pr{quality::bbox_diagonal(clean)};
+  const Lines lines = detect(m);
+  if(out) *out = lines;
+  return quality::score(lines, quality::carry_polylines(truth.chains, m), pr.tau(), pr.step());
+}
+
+double distance_to_segment(const K::Point_3& p, const K::Point_3& a, const K::Point_3& b)
+{
+  return std::sqrt(CGAL::squared_distance(p, K::Segment_3(a, b)));
+}
+
+} // namespace
+
+TEST(Detect, IrregularCubeCleanAndNoisy)
+{
+  const auto cube = cad_meshes::irregular_cube();
+  for(double noise : {0., 0.1}) {
+    Lines lines;
+    const quality::Scores s = cad_scores(cube, noise, &lines);
+    EXPECT_GE(s.precision, 0.95) << "noise " << noise;
+    EXPECT_GE(s.recall, 0.95) << "noise " << noise;
+    if(noise == 0.) { // each straight edge: at most 2 polylines lying mostly along it
+      const quality::Protocol pr{quality::bbox_diagonal(test_meshes::to_mesh<Mesh>(cube.soup))};
+      for(const auto& edge : cube.creases) {
+        int pieces = 0;
+        for(const auto& l : lines) {
+          std::size_t near = 0;
+          for(const auto& p : l) near += distance_to_segment(p, edge.front(), edge.back()) < pr.tau();
+          pieces += 2 * near > l.size();
+        }
+        EXPECT_GE(pieces, 1);
+        EXPECT_LE(pieces, 2);
+      }
+    }
+  }
+}
+
+TEST(Detect, CappedCylinderCleanAndNoisy)
+{
+  const auto cylinder = cad_meshes::capped_cylinder();
+  for(double noise : {0., 0.1}) {
+    const quality::Scores s = cad_scores(cylinder, noise);
+    EXPECT_GE(s.precision, 0.95) << "noise " << noise;
+    EXPECT_GE(s.recall, 0.95) << "noise " << noise;
+  }
+}
+
+TEST(Detect, FandiskF1WithDefaults)
+{
+  const std::string path = std::string(FEATURE_LINES_DATA_DIR) + "/meshes/fandisk.off";
+  Mesh m;
+  if(std::string(FEATURE_LINES_DATA_DIR).empty() || !CGAL::IO::read_polygon_mesh(path, m))
+    GTEST_SKIP() << "CGAL's data set (libcgal-demo) is not available";
+  const quality::Crease_truth truth = quality::crease_ground_truth(m);
+  const quality::Protocol pr{quality::bbox_diagonal(m)};
+  const quality::Scores s = quality::score(detect(m), truth.polylines, pr.tau(), pr.step());
+  EXPECT_GE(s.f1, 0.9) << "P " << s.precision << " R " << s.recall;
+}
+
+TEST(Detect, PaintedCapLightnessGivesTheCapBoundary)
+{
+  Mesh m = test_meshes::to_mesh<Mesh>(test_meshes::icosphere(5));
+  auto colors = m.add_property_map<Mesh::Vertex_index, CGAL::IO::Color>("v:color").first;
+  for(auto v : m.vertices())
+    colors[v] = m.point(v).z() > 0.5 ? CGAL::IO::Color(200, 30, 30) : CGAL::IO::Color(240, 240, 240);
+  const Lines lines = detect(m, FL::parameters::measure(FL::Measure::LIGHTNESS).vertex_color_map(colors));
+  ASSERT_FALSE(lines.empty());
+  const double h = FL::internal::Discrete_geometry<Mesh>(m, get(CGAL::vertex_point, m)).mean_edge_length;
+  double covered = 0.;
+  for(const auto& l : lines)
+    for(std::size_t i = 0; i < l.size(); ++i) {
+      const double r = std::sqrt(CGAL::square(l[i].x()) + CGAL::square(l[i].y()));
+      EXPECT_NEAR(l[i].z(), 0.5, 1.5 * h); // on the circle z = 0.5 of the unit sphere
+      EXPECT_NEAR(r, std::sqrt(0.75), 1.5 * h);
+      if(i > 0) covered += std::sqrt(CGAL::squared_distance(l[i - 1], l[i]));
+    }
+  EXPECT_GT(covered, 0.9 * 2 * CGAL_PI * std::sqrt(0.75));
+}
+
+TEST(Detect, ContourOfASphereForACamera)
+{
+  Mesh m = test_meshes::to_mesh<Mesh>(test_meshes::icosphere(5));
+  const double d = 4.; // camera on the z axis: the contour generator is the circle z = 1/d
+  const double delta = 0.15;
+  const Lines lines = detect(m, FL::parameters::measure(FL::Measure::CONTOUR)
+                                    .camera_position(K::Point_3(0, 0, d))
+                                    .contour_threshold(delta));
+  ASSERT_FALSE(lines.empty());
+  // (5.1) flags the band |n·v̂| < δ; its lines lie within the band around the true contour.
+  const double band = std::asin(delta) + 0.05;
+  for(const auto& l : lines)
+    for(const auto& p : l) {
+      const double n_dot_v = (p - CGAL::ORIGIN) * (K::Point_3(0, 0, d) - p) / std::sqrt(CGAL::squared_distance(p, K::Point_3(0, 0, d)));
+      EXPECT_LT(std::abs(n_dot_v), std::sin(band)) << p;
+    }
+}
+
+TEST(Detect, SaliencyFilterIsMonotone)
+{
+  Mesh m = test_meshes::to_mesh<Mesh>(cad_meshes::irregular_cube().soup);
+  quality::add_gaussian_noise(m, 0.2, 5);
+  std::size_t previous = std::numeric_limits<std::size_t>::max();
+  double previous_length = std::numeric_limits<double>::max();
+  for(double t : {0., 5., 20., 80.}) {
+    const Lines lines = detect(m, FL::parameters::saliency_threshold(t));
+    const double length = quality::total_length(lines);
+    EXPECT_LE(length, previous_length + 1e-9) << "T(C) " << t;
+    previous_length = length;
+    previous = lines.size();
+  }
+  (void)previous;
+}
+
+TEST(Detect, NoDuplicateSegmentsAndJunctionsAreSharedEndpoints)
+{
+  Mesh m = test_meshes::to_mesh<Mesh>(cad_meshes::irregular_cube().soup);
+  const Lines lines = detect(m);
+  std::set<std::pair<K::Point_3, K::Point_3> > segments;
+  std::map<K::Point_3, int> endpoint_count;
+  for(const auto& l : lines) {
+    ASSERT_GE(l.size(), 2u);
+    for(std::size_t i = 1; i < l.size(); ++i) {
+      EXPECT_NE(l[i - 1], l[i]);
+      const auto key = std::minmax(l[i - 1], l[i]);
+      EXPECT_TRUE(segments.insert(key).second) << "duplicate segment";
+    }
+    if(l.front() != l.back()) { ++endpoint_count[l.front()]; ++endpoint_count[l.back()]; }
+  }
+  // The cube's 8 corners are junctions of three edges: points where >= 3 polylines end.
+  int junctions = 0;
+  for(const auto& [p, count] : endpoint_count) junctions += count >= 3;
+  EXPECT_GE(junctions, 6);
+}
+
+TEST(Detect, SurfaceMeshAndPolyhedronGiveTheSameLines)
+{
+  const auto soup = cad_meshes::irregular_cube(14).soup;
+  const Lines a = detect(test_meshes::to_mesh<Mesh>(soup));
+  const Lines b = detect(test_meshes::to_mesh<Polyhedron>(soup));
+  ASSERT_EQ(a.size(), b.size());
+  for(std::size_t i = 0; i < a.size(); ++i) {
+    ASSERT_EQ(a[i].size(), b[i].size());
+    for(std::size_t j = 0; j < a[i].size(); ++j) EXPECT_LT(std::sqrt(CGAL::squared_distance(a[i][j], b[i][j])), 1e-9);
+  }
+}
+
+TEST(Detect, OutputMapsAndUserMeasure)
+{
+  Mesh m = test_meshes::to_mesh<Mesh>(test_meshes::icosphere(4));
+  auto u0 = m.add_property_map<Mesh::Vertex_index, double>("v:u0").first;
+  auto u = m.add_property_map<Mesh::Vertex_index, double>("v:u", -1.).first;
+  auto z = m.add_property_map<Mesh::Vertex_index, double>("v:z", -1.).first;
+  for(auto v : m.vertices()) u0[v] = m.point(v).x() > 0.2 ? 1. : 0.;
+  const Lines lines = detect(m, FL::parameters::vertex_measure_map(u0).measure_scale(14.).vertex_canyon_map(z).vertex_smoothed_map(u));
+  EXPECT_FALSE(lines.empty());
+  for(auto v : m.vertices()) {
+    EXPECT_GE(z[v], 0.);
+    EXPECT_LE(z[v], 1. + 1e-9);
+    EXPECT_NEAR(u[v], u0[v], 0.5); // u in the units of u0
+  }
+  for(const auto& l : lines)
+    for(const auto& p : l) EXPECT_NEAR(p.x(), 0.2, 0.1);
+}
+
+TEST(Detect, EmptyQuadAndBadParameters)
+{
+  Mesh empty;
+  EXPECT_TRUE(detect(empty).empty());
+  Mesh quad;
+  auto v0 = quad.add_vertex(K::Point_3(0, 0, 0)), v1 = quad.add_vertex(K::Point_3(1, 0, 0));
+  auto v2 = quad.add_vertex(K::Point_3(1, 1, 0)), v3 = quad.add_vertex(K::Point_3(0, 1, 0));
+  quad.add_face(v0, v1, v2, v3);
+  EXPECT_THROW(detect(quad), std::invalid_argument);
+  Mesh m = test_meshes::to_mesh<Mesh>(test_meshes::icosphere(2));
+  EXPECT_THROW(detect(m, FL::parameters::beta(-1.)), std::invalid_argument);
+  EXPECT_THROW(detect(m, FL::parameters::roi_threshold(std::nan(""))), std::invalid_argument);
+  EXPECT_THROW(detect(m, FL::parameters::refinement(-0.5)), std::invalid_argument);
+  EXPECT_THROW(detect(m, FL::parameters::measure(FL::Measure::CONTOUR)), std::invalid_argument); // no camera
+  EXPECT_THROW(detect(m, FL::parameters::measure(FL::Measure::LIGHTNESS)), std::invalid_argument); // no colours
+}
+
+#ifdef FEATURE_LINES_TOOL
+TEST(Tool, RoundTripsItsOutputAndFailsCleanly)
+{
+  Mesh m = test_meshes::to_mesh<Mesh>(cad_meshes::irregular_cube(10).soup);
+  const std::string dir = testing::TempDir();
+  ASSERT_TRUE(CGAL::IO::write_polygon_mesh(dir + "fl_cube.off", m, CGAL::parameters::stream_precision(17)));
+  const std::string out = dir + "fl_cube.polylines.txt";
+  std::remove(out.c_str());
+  const std::string tool = FEATURE_LINES_TOOL;
+  ASSERT_EQ(std::system((tool + " " + dir + "fl_cube.off -o " + out + " --quiet").c_str()), 0);
+  std::vector<std::vector<K::Point_3> > read;
+  ASSERT_TRUE(FL::IO::read_polylines(out, read));
+  Mesh reloaded;
+  ASSERT_TRUE(CGAL::IO::read_polygon_mesh(dir + "fl_cube.off", reloaded));
+  const Lines direct = detect(reloaded);
+  ASSERT_EQ(read.size(), direct.size());
+  for(std::size_t i = 0; i < read.size(); ++i) EXPECT_EQ(read[i], direct[i]);
+  // Bad inputs: non-zero exit status and no output file.
+  const std::string bad_out = dir + "fl_bad.polylines.txt";
+  std::remove(bad_out.c_str());
+  EXPECT_NE(std::system((tool + " " + dir + "does_not_exist.off -o " + bad_out + " --quiet 2>/dev/null").c_str()), 0);
+  EXPECT_NE(std::system((tool + " " + dir + "fl_cube.off --beta nope -o " + bad_out + " 2>/dev/null").c_str()), 0);
+  EXPECT_NE(std::system((tool + " " + dir + "fl_cube.off --alpha -1 -o " + bad_out + " --quiet 2>/dev/null").c_str()), 0);
+  EXPECT_NE(std::system((tool + " " + dir + "fl_cube.off --measure contourz -o " + bad_out + " 2>/dev/null").c_str()), 0);
+  std::ifstream probe(bad_out);
+  EXPECT_FALSE(probe.good());
+}
+#endif

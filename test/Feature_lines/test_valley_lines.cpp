@@ -1,0 +1,401 @@
+// Valley-line extraction (§4): synthetic canyon functions z = 1 - exp(-d²/σ²) around known curves.
+#include <CGAL/Feature_lines/valley_lines.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polyhedron_3.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/property_maps.h>
+
+#include <gtest/gtest.h>
+
+#include <functional>
+#include <iostream>
+#include <limits>
+#include <map>
+#include <random>
+#include <set>
+
+#include "test_meshes.h"
+
+namespace FL = CGAL::Feature_lines;
+typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
+typedef K::Point_3 Point;
+typedef CGAL::Surface_mesh<Point> Mesh;
+typedef CGAL::Polyhedron_3<K> Polyhedron;
+typedef std::vector<Point> Polyline;
+typedef std::function<double(const Point&)> Distance;
+
+namespace {
+
+// A known curve: its distance function and a dense sampling of it.
+struct Curve
+{
+  Distance distance;
+  std::vector<Point> samples;
+};
+
+double mean_edge(const Mesh& m)
+{
+  double s = 0.;
+  for(auto e : m.edges()) s += std::sqrt(CGAL::squared_distance(m.point(m.vertex(e, 0)), m.point(m.vertex(e, 1))));
+  return s / double(m.number_of_edges());
+}
+
+// Canyon function z = 1 - exp(-d²/σ²) with σ = 2 mean edge lengths, plus optional noise.
+Mesh::Property_map<Mesh::Vertex_index, double> canyon(Mesh& m, const Distance& d, double noise = 0.)
+{
+  const double sigma = 2 * mean_edge(m);
+  auto z = m.add_property_map<Mesh::Vertex_index, double>("v:z", 0.).first;
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-noise, noise);
+  for(auto v : m.vertices()) {
+    const double x = d(m.point(v));
+    z[v] = 1. - std::exp(-x * x / (sigma * sigma)) + (noise > 0 ? u(rng) : 0.);
+  }
+  return z;
+}
+
+template <class NP = FL::parameters::Default_named_parameters>
+std::vector<Polyline> valley_lines(Mesh& m, const Distance& d, const NP& np = FL::parameters::default_values(),
+                                   double noise = 0.)
+{
+  auto z = canyon(m, d, noise);
+  std::vector<Polyline> lines;
+  FL::extract_valley_lines(m, z, std::back_inserter(lines), np);
+  return lines;
+}
+
+double distance_to_segment(const Point& p, const Point& a, const Point& b)
+{
+  return std::sqrt(CGAL::squared_distance(p, K::Segment_3(a, b)));
+}
+
+double distance_to_lines(const Point& p, const std::vector<Polyline>& lines)
+{
+  double best = std::numeric_limits<double>::infinity();
+  for(const auto& l : lines)
+    for(std::size_t i = 0; i + 1 < l.size(); ++i) best = (std::min)(best, distance_to_segment(p, l[i], l[i + 1]));
+  return best;
+}
+
+// Fraction of output points within `tol` of the curve.
+double precision(const std::vector<Polyline>& lines, const Curve& c, double tol)
+{
+  std::size_t n = 0, good = 0;
+  for(const auto& l : lines) for(const auto& p : l) { ++n; good += c.distance(p) <= tol; }
+  return n ? double(good) / n : 0.;
+}
+
+// Fraction of curve samples within `tol` of the output.
+double recall(const std::vector<Polyline>& lines, const Curve& c, double tol)
+{
+  std::size_t good = 0;
+  for(const auto& s : c.samples) good += distance_to_lines(s, lines) <= tol;
+  return c.samples.empty() ? 0. : double(good) / c.samples.size();
+}
+
+typedef std::pair<std::array<double, 3>, std::array<double, 3> > Segment_key;
+std::array<double, 3> key(const Point& p) { return {p.x(), p.y(), p.z()}; }
+std::vector<Segment_key> segments(const std::vector<Polyline>& lines)
+{
+  std::vector<Segment_key> s;
+  for(const auto& l : lines)
+    for(std::size_t i = 0; i + 1 < l.size(); ++i) s.push_back(std::minmax(key(l[i]), key(l[i + 1])));
+  std::sort(s.begin(), s.end());
+  return s;
+}
+
+bool is_closed(const Polyline& l) { return l.size() > 2 && l.front() == l.back(); }
+
+// The most polylines sharing one endpoint (an open line counts each end).
+std::size_t max_endpoint_valence(const std::vector<Polyline>& lines)
+{
+  std::map<std::array<double, 3>, std::size_t> count;
+  for(const auto& l : lines) if(!is_closed(l)) { ++count[key(l.front())]; ++count[key(l.back())]; }
+  std::size_t best = 0;
+  for(const auto& c : count) best = (std::max)(best, c.second);
+  return best;
+}
+
+// ---- the known curves --------------------------------------------------------------------
+
+Curve great_circle() // the equator z = 0 of the unit sphere
+{
+  Curve c;
+  c.distance = [](const Point& p) { return std::abs(std::asin((std::max)(-1., (std::min)(1., p.z())))); };
+  for(int i = 0; i < 400; ++i) c.samples.emplace_back(std::cos(2 * M_PI * i / 400), std::sin(2 * M_PI * i / 400), 0.);
+  return c;
+}
+
+Curve small_circle(double height = 0.6) // the latitude circle z = height of the unit sphere
+{
+  Curve c;
+  const double r = std::sqrt(1 - height * height);
+  c.distance = [=](const Point& p) {
+    const double rho = std::sqrt(p.x() * p.x() + p.y() * p.y());
+    return std::sqrt((rho - r) * (rho - r) + (p.z() - height) * (p.z() - height));
+  };
+  for(int i = 0; i < 300; ++i) c.samples.emplace_back(r * std::cos(2 * M_PI * i / 300), r * std::sin(2 * M_PI * i / 300), height);
+  return c;
+}
+
+// A straight line in the unit square through (px, py) at angle `deg`, sampled away from the border.
+Curve straight_line(double px, double py, double deg, double margin)
+{
+  Curve c;
+  const double ux = std::cos(deg * M_PI / 180), uy = std::sin(deg * M_PI / 180);
+  c.distance = [=](const Point& p) { return std::abs(-(p.x() - px) * uy + (p.y() - py) * ux); };
+  for(double t = -2; t <= 2; t += 0.002) {
+    const double x = px + t * ux, y = py + t * uy;
+    if(x > margin && x < 1 - margin && y > margin && y < 1 - margin) c.samples.emplace_back(x, y, 0.);
+  }
+  return c;
+}
+
+Curve crossing_lines(double margin)
+{
+  const Curve a = straight_line(0.47, 0.52, 20, margin), b = straight_line(0.47, 0.52, 110, margin);
+  Curve c;
+  c.distance = [=](const Point& p) { return (std::min)(a.distance(p), b.distance(p)); };
+  c.samples = a.samples;
+  c.samples.insert(c.samples.end(), b.samples.begin(), b.samples.end());
+  return c;
+}
+
+Mesh sphere() { return test_meshes::to_mesh<Mesh>(test_meshes::icosphere(5)); }
+Mesh grid() { return test_meshes::to_mesh<Mesh>(test_meshes::jittered_grid(50, 0.25)); }
+
+auto literal_paper() { return FL::parameters::snap_to_vertices(false).gap_bridging(0.).spur_length(0.); }
+
+void expect_clean(const std::vector<Polyline>& lines)
+{
+  const auto s = segments(lines);
+  EXPECT_TRUE(std::adjacent_find(s.begin(), s.end()) == s.end()) << "duplicate segment";
+  for(const auto& seg : s) EXPECT_NE(seg.first, seg.second) << "zero-length segment";
+  for(const auto& l : lines) {
+    EXPECT_GE(l.size(), 2u);
+    for(const auto& p : l) EXPECT_TRUE(std::isfinite(p.x()) && std::isfinite(p.y()) && std::isfinite(p.z()));
+  }
+}
+
+} // namespace
+
+// ---- geometry of the lines ----------------------------------------------------------------
+
+TEST(ValleyLines, GreatCircleIsOneClosedPolylineOnTheCurve)
+{
+  Mesh m = sphere();
+  const double h = mean_edge(m);
+  const Curve c = great_circle();
+  const auto lines = valley_lines(m, c.distance);
+  ASSERT_EQ(lines.size(), 1u);
+  EXPECT_TRUE(is_closed(lines[0]));
+  EXPECT_GE(precision(lines, c, h), 1.);
+  EXPECT_GE(recall(lines, c, h), 1.);
+  expect_clean(lines);
+}
+
+TEST(ValleyLines, SmallCircleIsOneClosedPolylineOnTheCurve)
+{
+  Mesh m = sphere();
+  const double h = mean_edge(m);
+  const Curve c = small_circle();
+  const auto lines = valley_lines(m, c.distance);
+  ASSERT_EQ(lines.size(), 1u);
+  EXPECT_TRUE(is_closed(lines[0]));
+  EXPECT_GE(precision(lines, c, h), 1.);
+  EXPECT_GE(recall(lines, c, h), 1.);
+  expect_clean(lines);
+}
+
+TEST(ValleyLines, StraightLineIsAtMostTwoPolylines)
+{
+  Mesh m = grid();
+  const double h = mean_edge(m);
+  const Curve c = straight_line(0.3, 0.41, 27, 2 * h);
+  const auto lines = valley_lines(m, c.distance);
+  EXPECT_GE(lines.size(), 1u);
+  EXPECT_LE(lines.size(), 2u);
+  EXPECT_GE(precision(lines, c, h), 1.);
+  EXPECT_GE(recall(lines, c, h), 1.);
+  expect_clean(lines);
+}
+
+TEST(ValleyLines, CrossingLinesMeetAtASharedJunction)
+{
+  Mesh m = grid();
+  const double h = mean_edge(m);
+  const Curve c = crossing_lines(2 * h);
+  const auto lines = valley_lines(m, c.distance);
+  EXPECT_EQ(lines.size(), 4u);
+  EXPECT_GE(max_endpoint_valence(lines), 3u);
+  EXPECT_GE(precision(lines, c, h), 1.);
+  EXPECT_GE(recall(lines, c, h), 0.98);
+  expect_clean(lines);
+}
+
+TEST(ValleyLines, NoisyCanyonStillGivesAConnectedCircle)
+{
+  Mesh m = sphere();
+  const double h = mean_edge(m);
+  const Curve c = small_circle();
+  const auto lines = valley_lines(m, c.distance, FL::parameters::default_values(), 0.03);
+  EXPECT_GE(lines.size(), 1u);
+  EXPECT_LE(lines.size(), 3u);
+  EXPECT_GE(precision(lines, c, h), 0.98);
+  EXPECT_GE(recall(lines, c, h), 0.98);
+  expect_clean(lines);
+}
+
+// ---- the paper's literal tracing, and what the connection options change ------------------
+
+TEST(ValleyLines, LiteralPaperTracingLiesOnTheCurve)
+{
+  Mesh m = sphere();
+  const double h = mean_edge(m);
+  const Curve c = small_circle();
+  for(auto interpolation : {FL::Interpolation::LINEAR, FL::Interpolation::NEAREST}) {
+    const auto lines = valley_lines(m, c.distance, literal_paper().interpolation(interpolation).saliency_threshold(0.));
+    EXPECT_GE(precision(lines, c, h), 1.);
+    EXPECT_GE(recall(lines, c, h), 0.9);
+    expect_clean(lines);
+  }
+}
+
+TEST(ValleyLines, NearestInterpolationGivesMeshVertices)
+{
+  Mesh m = sphere();
+  std::set<std::array<double, 3> > vertices;
+  for(auto v : m.vertices()) vertices.insert(key(m.point(v)));
+  const auto lines = valley_lines(m, small_circle().distance,
+                                  literal_paper().interpolation(FL::Interpolation::NEAREST).saliency_threshold(0.));
+  ASSERT_FALSE(lines.empty());
+  for(const auto& l : lines) for(const auto& p : l) EXPECT_TRUE(vertices.count(key(p)));
+}
+
+TEST(ValleyLines, ConnectionReducesFragmentsOnNoisyCanyons)
+{
+  Mesh m = sphere();
+  const Distance d = small_circle().distance;
+  const auto count = [&](const auto& np) { return valley_lines(m, d, np.saliency_threshold(0.), 0.03).size(); };
+  const std::size_t literal = count(literal_paper());
+  const std::size_t edges_connected = count(FL::parameters::snap_to_vertices(false));
+  const std::size_t vertices_literal = count(FL::parameters::snap_to_vertices(true).gap_bridging(0.).spur_length(0.));
+  const std::size_t vertices_connected = count(FL::parameters::snap_to_vertices(true));
+  std::cout << "polylines for one noisy circle: edge tests " << literal << ", + connection " << edges_connected
+            << "; snapped to vertices " << vertices_literal << ", + connection " << vertices_connected << "\n";
+  EXPECT_LT(edges_connected, literal);
+  EXPECT_LE(edges_connected, 3u);
+  EXPECT_LE(vertices_connected, vertices_literal);
+  EXPECT_LE(vertices_connected, 3u);
+}
+
+// ---- saliency, invariances, meshes --------------------------------------------------------
+
+TEST(ValleyLines, SaliencyFilterIsMonotone)
+{
+  Mesh m = sphere();
+  const Distance d = small_circle().distance;
+  std::vector<Segment_key> previous;
+  std::size_t previous_count = std::numeric_limits<std::size_t>::max();
+  for(double t : {0., 3., 10., 40., 1e4}) {
+    const auto lines = valley_lines(m, d, literal_paper().saliency_threshold(t), 0.03);
+    const auto s = segments(lines);
+    if(t > 0) {
+      EXPECT_TRUE(std::includes(previous.begin(), previous.end(), s.begin(), s.end())) << "T(C) = " << t;
+    }
+    EXPECT_LE(s.size(), previous_count);
+    previous = s;
+    previous_count = s.size();
+  }
+  EXPECT_TRUE(previous.empty()); // no line is 10^4 edges long
+}
+
+TEST(ValleyLines, InvariantToUniformScaling)
+{
+  for(double scale : {1e-3, 250.}) {
+    auto soup = test_meshes::icosphere(5);
+    Mesh m = test_meshes::to_mesh<Mesh>(soup);
+    for(auto& p : soup.points) for(double& x : p) x *= scale;
+    Mesh ms = test_meshes::to_mesh<Mesh>(soup);
+    const auto d = small_circle().distance;
+    const auto lines = valley_lines(m, d, FL::parameters::default_values(), 0.03);
+    const auto scaled = valley_lines(ms, [&](const Point& p) { return scale * d(Point(p.x() / scale, p.y() / scale, p.z() / scale)); },
+                                     FL::parameters::default_values(), 0.03);
+    ASSERT_EQ(lines.size(), scaled.size());
+    for(std::size_t i = 0; i < lines.size(); ++i) {
+      ASSERT_EQ(lines[i].size(), scaled[i].size());
+      for(std::size_t k = 0; k < lines[i].size(); ++k)
+        EXPECT_LT(std::sqrt(CGAL::squared_distance(lines[i][k], Point(scaled[i][k].x() / scale, scaled[i][k].y() / scale,
+                                                                        scaled[i][k].z() / scale))), 1e-9);
+    }
+  }
+}
+
+TEST(ValleyLines, SurfaceMeshAndPolyhedronAgree)
+{
+  const auto soup = test_meshes::jittered_grid(40, 0.25);
+  Mesh m = test_meshes::to_mesh<Mesh>(soup);
+  Polyhedron p = test_meshes::to_mesh<Polyhedron>(soup);
+  const Distance d = crossing_lines(0.).distance;
+  const auto lines = valley_lines(m, d);
+  std::map<Polyhedron::Vertex_const_handle, double> zp;
+  const double sigma = 2 * mean_edge(m);
+  for(auto v : vertices(p)) zp[v] = 1. - std::exp(-std::pow(d(v->point()) / sigma, 2));
+  std::vector<Polyline> plines;
+  FL::extract_valley_lines(p, boost::make_assoc_property_map(zp), std::back_inserter(plines));
+  ASSERT_FALSE(lines.empty());
+  EXPECT_EQ(lines.size(), plines.size());
+  EXPECT_EQ(segments(lines), segments(plines));
+}
+
+// ---- degenerate input and bad parameters ----------------------------------------------------
+
+TEST(ValleyLines, NoRoiGivesNoLines)
+{
+  Mesh m = sphere();
+  std::vector<Polyline> lines;
+  FL::extract_valley_lines(m, CGAL::Constant_property_map<Mesh::Vertex_index, double>(1.), std::back_inserter(lines));
+  EXPECT_TRUE(lines.empty());
+}
+
+TEST(ValleyLines, FlatCanyonGivesNoLines) // z = 0 everywhere: λ1 = 0, no valley direction
+{
+  Mesh m = grid();
+  std::vector<Polyline> lines;
+  FL::extract_valley_lines(m, CGAL::Constant_property_map<Mesh::Vertex_index, double>(0.), std::back_inserter(lines));
+  EXPECT_TRUE(lines.empty());
+}
+
+TEST(ValleyLines, EmptyMeshGivesNoLines)
+{
+  Mesh m;
+  std::vector<Polyline> lines;
+  FL::extract_valley_lines(m, CGAL::Constant_property_map<Mesh::Vertex_index, double>(0.), std::back_inserter(lines));
+  EXPECT_TRUE(lines.empty());
+}
+
+TEST(ValleyLines, NanCanyonValueThrows)
+{
+  Mesh m = sphere();
+  auto z = canyon(m, great_circle().distance);
+  z[*std::next(m.vertices().begin(), 17)] = std::numeric_limits<double>::quiet_NaN();
+  std::vector<Polyline> lines;
+  EXPECT_THROW(FL::extract_valley_lines(m, z, std::back_inserter(lines)), std::invalid_argument);
+}
+
+TEST(ValleyLines, BadParametersThrow)
+{
+  Mesh m = sphere();
+  auto z = canyon(m, great_circle().distance);
+  std::vector<Polyline> lines;
+  const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
+  auto out = std::back_inserter(lines);
+  EXPECT_THROW(FL::extract_valley_lines(m, z, out, FL::parameters::roi_threshold(-0.1)), std::invalid_argument);
+  EXPECT_THROW(FL::extract_valley_lines(m, z, out, FL::parameters::roi_threshold(nan)), std::invalid_argument);
+  EXPECT_THROW(FL::extract_valley_lines(m, z, out, FL::parameters::saliency_threshold(-1.)), std::invalid_argument);
+  EXPECT_THROW(FL::extract_valley_lines(m, z, out, FL::parameters::saliency_threshold(nan)), std::invalid_argument);
+  EXPECT_THROW(FL::extract_valley_lines(m, z, out, FL::parameters::gap_bridging(-2.)), std::invalid_argument);
+  EXPECT_THROW(FL::extract_valley_lines(m, z, out, FL::parameters::spur_length(inf)), std::invalid_argument);
+  EXPECT_TRUE(lines.empty());
+}
