@@ -1,0 +1,112 @@
+// Performance benchmark (issue 5): time per stage and peak memory of detect_feature_lines on
+// meshes from ~40K to ~600K vertices (CGAL's data set and its Loop subdivisions), beside the
+// paper's Table 5.1 and CGAL's detect_sharp_edges measured in the same run.
+//
+// Usage: performance_benchmark [--loop K] MESH ...   (each mesh, then K Loop subdivisions of it)
+#include <CGAL/Feature_lines/detect_feature_lines.h>
+#include <CGAL/Feature_lines/internal/Discrete_geometry.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/detect_features.h>
+#include <CGAL/Subdivision_method_3/subdivision_methods_3.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+
+#include <sys/resource.h>
+
+#include <chrono>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
+typedef CGAL::Surface_mesh<K::Point_3> Mesh;
+namespace FL = CGAL::Feature_lines;
+typedef std::chrono::steady_clock Clock;
+
+namespace {
+
+double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+double peak_rss_mb()
+{
+  rusage u;
+  getrusage(RUSAGE_SELF, &u);
+  return double(u.ru_maxrss) / 1024.;
+}
+
+void run(const std::string& name, const Mesh& m)
+{
+  const double rss0 = peak_rss_mb();
+  // Stages, timed one by one on the same internal objects the pipeline uses.
+  auto t = Clock::now();
+  const FL::internal::Discrete_geometry<Mesh> g(m, get(CGAL::vertex_point, m), FL::default_edge_length_unit);
+  const double t_geometry = since(t);
+  t = Clock::now();
+  Eigen::MatrixXd u0(Eigen::Index(g.number_of_vertices()), 3);
+  for(std::size_t i = 0; i < g.number_of_vertices(); ++i)
+    u0.row(Eigen::Index(i)) = (0.5 / FL::default_edge_length_unit) * g.vertex_normal[i].transpose();
+  const double t_measure = since(t);
+  t = Clock::now();
+  FL::internal::Ambrosio_tortorelli<FL::internal::Discrete_geometry<Mesh>, FL::Default_smoothing_solver,
+                                    FL::Default_canyon_solver>
+      at(g, u0, FL::internal::Canyon_parameters(), FL::Default_smoothing_solver(), FL::Default_canyon_solver());
+  const double t_setup = since(t);
+  t = Clock::now();
+  const int iterations = 20;
+  for(int i = 0; i < iterations; ++i) at.step();
+  const double t_iteration = since(t) / iterations;
+  t = Clock::now();
+  const std::vector<double> z(at.canyon().data(), at.canyon().data() + at.canyon().size());
+  const auto lines = FL::internal::extract_valley_polylines(g, z, FL::internal::Valley_options());
+  const double t_lines = since(t);
+  const double rss_stages = peak_rss_mb();
+
+  // End to end, default parameters, from the loaded mesh to polylines.
+  t = Clock::now();
+  std::vector<std::vector<K::Point_3> > out;
+  FL::detect_feature_lines(m, std::back_inserter(out));
+  const double t_total = since(t);
+
+  t = Clock::now();
+  auto sharp = get(CGAL::dynamic_edge_property_t<bool>(), m);
+  CGAL::Polygon_mesh_processing::detect_sharp_edges(m, 60., sharp);
+  const double t_sharp = since(t);
+
+  std::printf("%-22s %8zu %8zu | %6.3f %6.3f %6.3f | %7.3f | %6.3f | %7.2f | %6zu | %7.0f | %6.3f (%5.2fx)\n", name.c_str(),
+              std::size_t(m.number_of_vertices()), std::size_t(m.number_of_faces()), t_geometry, t_measure, t_setup,
+              t_iteration, t_lines, t_total, out.size(), rss_stages - rss0 > 0 ? rss_stages - rss0 : 0., t_sharp,
+              t_sharp / t_total);
+  std::fflush(stdout);
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  int loops = 0;
+  std::vector<std::string> paths;
+  for(int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if(a == "--loop" && i + 1 < argc) loops = std::stoi(argv[++i]);
+    else paths.push_back(a);
+  }
+  std::printf("%-22s %8s %8s | %6s %6s %6s | %7s | %6s | %7s | %6s | %7s | %s\n", "mesh", "|V|", "|F|", "geom", "u0",
+              "setup", "per-it", "lines", "total", "#lines", "MB", "detect_sharp_edges s (ratio to total)");
+  for(const std::string& path : paths) {
+    Mesh m;
+    if(!CGAL::IO::read_polygon_mesh(path, m) || !CGAL::is_triangle_mesh(m)) {
+      std::fprintf(stderr, "performance_benchmark: cannot read a triangle mesh from %s\n", path.c_str());
+      return 1;
+    }
+    std::string name = path.substr(path.find_last_of('/') + 1);
+    run(name, m);
+    for(int k = 1; k <= loops; ++k) {
+      CGAL::Subdivision_method_3::Loop_subdivision(m, CGAL::parameters::number_of_iterations(1));
+      run(name + " +loop" + std::to_string(k), m);
+    }
+  }
+  std::printf("\nPaper, Table 5.1 (2.6 GHz dual core, 2 GB): |V| 48,318: 1.18 s/it; 126,614: 6.56 s/it; "
+              "187,644: 7.58 s/it; 437,372: 22.32 s/it; 724,569: 68.17 s/it, 838 MB\n");
+  return 0;
+}
