@@ -111,7 +111,10 @@ Mesh read_mesh(const std::string& path)
   const std::string ext = path.substr(path.find_last_of('.') + 1);
   std::ifstream probe(path);
   if(!probe) throw std::runtime_error("cannot open '" + path + "'");
-  const bool ok = (ext == "ply" || ext == "PLY") ? CGAL::IO::read_PLY(path, mesh) : CGAL::IO::read_polygon_mesh(path, mesh);
+  // The stream overload of read_PLY is Surface_mesh's own: it keeps vertex colours ("v:color") and
+  // other vertex properties (for --measure scalar:NAME); the file-name overload is the generic one.
+  std::ifstream ply(path, std::ios::binary);
+  const bool ok = (ext == "ply" || ext == "PLY") ? CGAL::IO::read_PLY(ply, mesh) : CGAL::IO::read_polygon_mesh(path, mesh);
   if(!ok) throw std::runtime_error("cannot read a polygon mesh from '" + path + "' (unknown format or invalid mesh)");
   if(mesh.number_of_faces() == 0) throw std::runtime_error("'" + path + "' has no faces");
   if(!CGAL::is_triangle_mesh(mesh) && !CGAL::Polygon_mesh_processing::triangulate_faces(mesh))
