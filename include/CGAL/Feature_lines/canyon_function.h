@@ -154,6 +154,11 @@ void iterate(AT& at, const NP& np)
  * `default_edge_length_unit`), which makes z independent of the size of the input.
  * z starts at 1 and u at u0; boundaries are Neumann (the available ring).
  *
+ * The stepper works on the mesh as given: it neither refines it nor chooses a measure scale, which
+ * `detect_feature_lines()` does (see its `refinement` and `measure_scale` parameters), so a stepper
+ * followed by `extract_valley_lines()` reproduces `detect_feature_lines(..., refinement(0))` for the
+ * same measure and scale, not the refined default.
+ *
  * \tparam TriangleMesh a model of `FaceListGraph` and `HalfedgeListGraph`
  * \tparam SmoothingSolver, CanyonSolver models of `SparseLinearAlgebraWithFactorTraits_d` for the u- and z-systems
  *
@@ -238,7 +243,11 @@ private:
  *     \cgalParamType{`Smoothing_discretization`} \cgalParamDefault{`Smoothing_discretization::PAPER`} \cgalParamNEnd
  *   \cgalParamNBegin{measure_scale} \cgalParamDescription{u0 is multiplied by this before the iterations (u is written
  *     back in the units of u0). z reacts to jumps of u0 of the order of 1/`edge_length_unit` (≈14, the mean curvature at a
- *     crease of one radian in internal units): a measure with other units, e.g. a 0/1 indicator, needs a scale of about 14.}
+ *     crease of one radian in internal units): a measure with other units, e.g. a 0/1 indicator, needs a scale of about 14.
+ *     A geometric field computed in the input's units (e.g. `compute_mean_curvature()`, in 1/length) should be scaled
+ *     by (input mean edge length)/`edge_length_unit` to behave like the built-in measure, independently of the mesh size.
+ *     Unit normals use 0.5/`edge_length_unit` in `detect_feature_lines()`: across a crease of θ radians the normal jumps
+ *     by about 2 sin(θ/2) ≈ θ, and the smaller scale keeps noisy normals out of the canyon.}
  *     \cgalParamType{double > 0} \cgalParamDefault{1 (u0 as given, the paper's behaviour)} \cgalParamNEnd
  *   \cgalParamNBegin{edge_length_unit} \cgalParamDescription{the mean edge length the mesh is scaled to before iterating; 0 keeps the input units}
  *     \cgalParamType{double >= 0} \cgalParamDefault{`default_edge_length_unit` (0.07)} \cgalParamNEnd

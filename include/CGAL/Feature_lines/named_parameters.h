@@ -73,7 +73,9 @@ struct Named_function_parameters : CGAL::Named_function_parameters<T, Tag, Base>
 #define CGAL_add_extra_named_parameter_with_compatibility(X, Y, Z) CGAL_FL_MEMBER(CGAL::internal_np, X, Z)
 #define CGAL_add_named_parameter_with_compatibility_cref_only(X, Y, Z) CGAL_FL_MEMBER(CGAL::internal_np, X, Z)
 #define CGAL_add_named_parameter_with_compatibility_ref_only(X, Y, Z) CGAL_FL_MEMBER(CGAL::internal_np, X, Z)
+#ifndef DOXYGEN_RUNNING
 #include <CGAL/STL_Extension/internal/parameters_interface.h>
+#endif
 #define CGAL_FL_OWN(X, Y) CGAL_FL_MEMBER(Feature_lines::internal_np, X, Y)
   CGAL_FEATURE_LINES_NP_LIST(CGAL_FL_OWN)
 #undef CGAL_FL_OWN
@@ -92,7 +94,9 @@ using CGAL::parameters::is_default_parameter;
   template <typename K>                                                        \
   Named_function_parameters<K, NS::X> Z(const K& k)                            \
   { return Named_function_parameters<K, NS::X>(k); }
+#ifndef DOXYGEN_RUNNING
 #include <CGAL/STL_Extension/internal/parameters_interface.h>
+#endif
 #define CGAL_FL_OWN(X, Y) CGAL_FL_MEMBER(Feature_lines::internal_np, X, Y)
 CGAL_FEATURE_LINES_NP_LIST(CGAL_FL_OWN)
 #undef CGAL_FL_OWN
