@@ -318,6 +318,16 @@ TEST(Canyon, SymmetricSolverIsRefusedForThePaperSystem)
                                                   .discretization(FL::Smoothing_discretization::SYMMETRIC)));
 }
 
+TEST(Canyon, IsolatedVertexKeepsZOne)
+{
+  Mesh m = test_meshes::to_mesh<Mesh>(test_meshes::icosphere(2));
+  const V isolated = m.add_vertex(K::Point_3(3., 3., 3.)); // referenced by no face
+  auto u0 = step_measure(m), u = scalar_map(m, "v:u"), z = scalar_map(m, "v:z");
+  ASSERT_NO_THROW(FL::compute_canyon_function(m, u0, u, z, FL::parameters::measure_scale(14.)));
+  for(V v : m.vertices()) EXPECT_TRUE(std::isfinite(z[v]));
+  EXPECT_EQ(z[isolated], 1.);
+}
+
 TEST(Canyon, ZeroAreaTriangleGivesFiniteValues)
 {
   auto soup = test_meshes::jittered_grid(6, 0.2);

@@ -306,7 +306,9 @@ private:
   void assemble_stiffness()
   {
     std::vector<Eigen::Triplet<double> > triplets;
-    triplets.reserve(12 * faces.size());
+    triplets.reserve(12 * faces.size() + number_of_vertices());
+    for(std::size_t i = 0; i < number_of_vertices(); ++i) // every diagonal entry exists, even for isolated vertices
+      triplets.emplace_back(int(i), int(i), 0.);
     for(std::size_t f = 0; f < faces.size(); ++f) {
       const auto& t = faces[f];
       for(int c = 0; c < 3; ++c) { // cot at corner c weighs the opposite edge (i, j)
