@@ -14,7 +14,8 @@ if [ -n "$missing" ]; then
 fi
 if [ ! -f data/meshes/fandisk.off ]; then
   tmp=$(mktemp -d)
-  (cd "$tmp" && apt-get download libcgal-demo >/dev/null && dpkg -x libcgal-demo_*.deb x)
+  (cd "$tmp" && { apt-get download libcgal-demo >/dev/null 2>&1 || { $SUDO apt-get update -qq && apt-get download libcgal-demo >/dev/null; }; } \
+    && dpkg -x libcgal-demo_*.deb x)
   mkdir -p data
   tar xzf "$tmp"/x/usr/share/doc/libcgal-dev/data.tar.gz -C data --strip-components=1
   rm -rf "$tmp"

@@ -137,11 +137,15 @@ PolylineOutputIterator detect_feature_lines(const TriangleMesh& tm, PolylineOutp
     return polylines;
   };
   std::vector<std::vector<internal::Vec3> > lines;
-  const double t_geometry = seconds(t0);
-  if(refined)
-    lines = run(internal::Discrete_geometry<internal::Refined_mesh>(refined->mesh, get(CGAL::vertex_point, refined->mesh), unit));
-  else
+  double t_geometry = 0.;
+  if(refined) {
+    const internal::Discrete_geometry<internal::Refined_mesh> fine(refined->mesh, get(CGAL::vertex_point, refined->mesh), unit);
+    t_geometry = seconds(t0);
+    lines = run(fine);
+  } else {
+    t_geometry = seconds(t0);
     lines = run(input);
+  }
 
   double total_length = 0.;
   for(const auto& line : lines) {
