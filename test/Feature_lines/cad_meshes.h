@@ -201,24 +201,10 @@ inline Cad_mesh capped_cylinder(std::size_t n = 64, std::size_t m = 24, double r
                                 unsigned seed = 1)
 {
   Cad_mesh out;
+  out.soup = test_meshes::cylinder(n, m, r, h); // the side: m + 1 staggered rings of n points
   test_meshes::Soup& s = out.soup;
   const double pi = 3.14159265358979323846;
-  for(std::size_t j = 0; j <= m; ++j)
-    for(std::size_t i = 0; i < n; ++i) {
-      const double u = 2. * pi * (double(i) + 0.5 * double(j % 2)) / double(n);
-      s.points.push_back({r * std::cos(u), r * std::sin(u), h * double(j) / double(m)});
-    }
   auto id = [&](std::size_t i, std::size_t j) { return j * n + (i % n); };
-  for(std::size_t j = 0; j < m; ++j)
-    for(std::size_t i = 0; i < n; ++i) {
-      if(j % 2 == 0) {
-        s.triangles.push_back({id(i, j), id(i + 1, j), id(i, j + 1)});
-        s.triangles.push_back({id(i + 1, j), id(i + 1, j + 1), id(i, j + 1)});
-      } else {
-        s.triangles.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
-        s.triangles.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
-      }
-    }
   // Caps: rim points plus interior points on jittered rings of decreasing size.
   std::mt19937 rng(seed);
   const double ring_step = 2. * pi * r / double(n);  // keep interior spacing close to the rim spacing
