@@ -108,9 +108,7 @@ Eigen::MatrixXd read_measure(const Geometry& g, VertexMeasureMap u0, double scal
     const auto value = get(u0, g.vertex_handles[i]);
     for(int c = 0; c < Channels::size; ++c) m(Eigen::Index(i), c) = scale * Channels::get(value, c);
   }
-  if(!m.allFinite())
-    throw std::invalid_argument("CGAL::Feature_lines: the measure function has a NaN or infinite value");
-  return m;
+  return m; // non-finite values are rejected by Ambrosio_tortorelli's constructor
 }
 
 template <class Geometry, class Values, class VertexMap>

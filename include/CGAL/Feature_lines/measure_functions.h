@@ -14,6 +14,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 namespace CGAL {
@@ -47,6 +48,24 @@ auto color_channel(const Color& c, int i, Array_channels) -> decltype(c[0], doub
 }
 template <class Color>
 double color_channel(const Color& c, int i) { return color_channel(c, i, Rgb_channels()); }
+
+/// CIE L* of one colour with 0..255 channels.
+template <class Color>
+double color_lightness(const Color& c)
+{
+  return cie_lightness(color_channel(c, 0) / 255., color_channel(c, 1) / 255., color_channel(c, 2) / 255.);
+}
+
+/// δ of (5.1) from the named parameters, checked.
+template <class NP>
+double contour_threshold(const NP& np, const char* function)
+{
+  const double delta = parameters::choose_parameter(parameters::get_parameter(np, internal_np::contour_threshold),
+                                                    default_contour_threshold());
+  if(!(delta > 0 && delta <= 1))
+    throw std::invalid_argument(std::string("CGAL::Feature_lines::") + function + ": contour_threshold must be in (0, 1]");
+  return delta;
+}
 
 } // namespace internal
 
@@ -137,10 +156,7 @@ template <class TriangleMesh, class Point, class VertexScalarMap, class NP = par
 void compute_contour_intensity(const TriangleMesh& tm, const Point& camera, VertexScalarMap intensity,
                                const NP& np = parameters::default_values())
 {
-  const double delta = parameters::choose_parameter(
-      parameters::get_parameter(np, internal_np::contour_threshold), internal::default_contour_threshold());
-  if(!(delta > 0 && delta <= 1))
-    throw std::invalid_argument("CGAL::Feature_lines::compute_contour_intensity: contour_threshold must be in (0, 1]");
+  const double delta = internal::contour_threshold(np, "compute_contour_intensity");
   const auto g = internal::geometry_from_parameters(tm, np);
   internal::write_vertex_values(g, internal::contour_intensity(g, internal::to_vec3(camera), delta), intensity);
 }
@@ -157,10 +173,7 @@ template <class TriangleMesh, class VertexColorMap, class VertexScalarMap>
 void compute_lightness(const TriangleMesh& tm, VertexColorMap colors, VertexScalarMap lightness)
 {
   for(auto v : vertices(tm)) {
-    const auto c = get(colors, v);
-    const double l = internal::cie_lightness(internal::color_channel(c, 0) / 255.,
-                                             internal::color_channel(c, 1) / 255.,
-                                             internal::color_channel(c, 2) / 255.);
+    const double l = internal::color_lightness(get(colors, v));
     put(lightness, v, typename boost::property_traits<VertexScalarMap>::value_type(l));
   }
 }

@@ -161,18 +161,14 @@ private:
         const double zi = z_[it.row()];
         it.valueRef() *= bt * zi * zi * inverse(g_.mixed_area[std::size_t(it.row())]);
       }
-    std::vector<Vec3> gz(g_.number_of_vertices(), Vec3::Zero());
-    for(std::size_t f = 0; f < g_.number_of_faces(); ++f) {
-      const Vec3 gf = g_.face_area[f] * g_.face_gradient(f, z_);
-      for(std::size_t v : g_.faces[f]) gz[v] += gf;
-    }
+    // G_z(i) / A(i)^2 = ∇z(v_i) / A(i), with the vertex gradient (3.5) (0 where A(i) = 0)
+    const std::vector<Vec3> grad_z = g_.vertex_gradients(z_);
     for(std::size_t f = 0; f < g_.number_of_faces(); ++f)
       for(int a = 0; a < 3; ++a) {
         const std::size_t i = g_.faces[f][a];
-        const double ai = g_.ring_area[i];
-        const double coupling = ai > 0 ? 2. * z_[Eigen::Index(i)] / (ai * ai) : 0.;
+        const double coupling = 2. * z_[Eigen::Index(i)] * inverse(g_.ring_area[i]);
         for(int b = 0; b < 3; ++b)
-          A.valuePtr()[face_pos_[f][3 * a + b]] -= bt * coupling * g_.face_area[f] * gz[i].dot(g_.hat_gradient[f][b]);
+          A.valuePtr()[face_pos_[f][3 * a + b]] -= bt * coupling * g_.face_area[f] * grad_z[i].dot(g_.hat_gradient[f][b]);
       }
   }
 

@@ -82,7 +82,6 @@ public:
 
   // ---- data, indexed by our contiguous indices ---------------------------------------
   std::vector<vertex_descriptor> vertex_handles;
-  std::vector<face_descriptor> face_handles;
   Vertex_index_map vertex_index;
   std::vector<Vec3> points;                      // normalized coordinates
   std::vector<Vec3> input_points;                // coordinates as given
@@ -204,7 +203,6 @@ private:
       int c = 0;
       for(vertex_descriptor v : CGAL::vertices_around_face(halfedge(f, tm), tm)) t[c++] = get(vertex_index, v);
       faces.push_back(t);
-      face_handles.push_back(f);
     }
   }
 

@@ -54,10 +54,7 @@ std::vector<double> lightness_from_parameters(const Geometry& g, const NP& np)
   } else {
     const auto colors = parameters::get_parameter(np, CGAL::internal_np::vertex_color_map);
     std::vector<double> l(g.number_of_vertices());
-    for(std::size_t i = 0; i < l.size(); ++i) {
-      const auto c = get(colors, g.vertex_handles[i]);
-      l[i] = cie_lightness(color_channel(c, 0) / 255., color_channel(c, 1) / 255., color_channel(c, 2) / 255.);
-    }
+    for(std::size_t i = 0; i < l.size(); ++i) l[i] = color_lightness(get(colors, g.vertex_handles[i]));
     return l;
   }
 }
@@ -88,11 +85,7 @@ Pipeline_measure pipeline_measure(const Geometry& g, const InputGeometry& input,
       case Measure::MEAN_CURVATURE: v = g.mean_curvature(); break;
       case Measure::GAUSSIAN_CURVATURE: v = g.gaussian_curvature(); s = h; break;
       case Measure::CONTOUR: {
-        const double delta = parameters::choose_parameter(parameters::get_parameter(np, internal_np::contour_threshold),
-                                                          default_contour_threshold());
-        if(!(delta > 0 && delta <= 1))
-          throw std::invalid_argument("CGAL::Feature_lines::detect_feature_lines: contour_threshold must be in (0, 1]");
-        v = contour_intensity(g, camera_from_parameters(np, "contour"), delta);
+        v = contour_intensity(g, camera_from_parameters(np, "contour"), contour_threshold(np, "detect_feature_lines"));
         s = 1. / h;
         break;
       }
@@ -107,10 +100,8 @@ Pipeline_measure pipeline_measure(const Geometry& g, const InputGeometry& input,
       case Measure::NORMALS: break;
     }
     s = measure_scale(np, s);
-    Eigen::MatrixXd values = Eigen::Map<const Eigen::VectorXd>(v.data(), Eigen::Index(v.size())) * s;
-    if(!values.allFinite())
-      throw std::invalid_argument("CGAL::Feature_lines::detect_feature_lines: the measure has a NaN or infinite value");
-    return {values, s};
+    // Non-finite values are rejected by the solver's constructor, the one check for every path.
+    return {Eigen::Map<const Eigen::VectorXd>(v.data(), Eigen::Index(v.size())) * s, s};
   }
 }
 
