@@ -2,16 +2,21 @@
 //
 //   feature_lines INPUT [-o OUT.polylines.txt] [--measure normals|mean|gaussian|contour|view|lightness|scalar:NAME]
 //                 [--camera X,Y,Z] [--alpha A] [--beta B] [--gamma G] [--epsilon E] [--time-step T]
-//                 [--iterations N] [--roi R] [--saliency S] [--refinement F] [--canyon-out MESH.ply] [--quiet]
+//                 [--iterations N] [--roi R] [--saliency S] [--refinement F] [--canyon-out MESH.ply]
+//                 [--svg OUT.svg] [--svg-style shaded|outline|none] [--loop N] [--quiet]
 //
 // Reads any mesh CGAL::IO::read_polygon_mesh reads (OFF, OBJ, PLY, STL, ...), triangulates polygon
-// faces, detects the feature lines and writes them in CGAL's polylines format.
+// faces, detects the feature lines and writes them in CGAL's polylines format; --svg also draws the
+// visible lines over the shaded mesh, seen from --camera (default: IO::automatic_svg_camera()), which
+// is also the camera of the view-dependent measures.
 #include <CGAL/Feature_lines/IO/polylines.h>
+#include <CGAL/Feature_lines/IO/svg.h>
 #include <CGAL/Feature_lines/detect_feature_lines.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/bbox.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
+#include <CGAL/Subdivision_method_3/subdivision_methods_3.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 
@@ -36,12 +41,16 @@ struct Usage_error : std::runtime_error { using std::runtime_error::runtime_erro
 const char* usage =
     "usage: feature_lines INPUT [-o OUT.polylines.txt] [--measure mean|gaussian|contour|view|lightness|scalar:NAME]\n"
     "                     [--camera X,Y,Z] [--alpha A] [--beta B] [--gamma G] [--epsilon E] [--time-step T]\n"
-    "                     [--iterations N] [--roi R] [--saliency S] [--refinement F] [--canyon-out MESH.ply] [--quiet]\n"
-    "  --measure: u0 (default normals); --refinement: internal subdivision to a mean edge of F x bbox diagonal (0: off)\n";
+    "                     [--iterations N] [--roi R] [--saliency S] [--refinement F] [--canyon-out MESH.ply]\n"
+    "                     [--svg OUT.svg] [--svg-style shaded|outline|none] [--loop N] [--quiet]\n"
+    "  --measure: u0 (default normals); --refinement: internal subdivision to a mean edge of F x bbox diagonal (0: off)\n"
+    "  --svg: line drawing of the visible lines for --camera (default: an oblique view of the bounding box)\n"
+    "  --loop: N steps of Loop subdivision of the input first (4^N times the faces)\n";
 
 struct Options
 {
-  std::string input, output, measure = "normals", canyon_out;
+  std::string input, output, measure = "normals", canyon_out, svg;
+  FL::IO::Svg_mesh_style svg_style = FL::IO::Svg_mesh_style::SHADED;
   std::optional<K::Point_3> camera;
   std::map<std::string, double> numbers; // --alpha etc.
   bool quiet = false;
@@ -71,7 +80,9 @@ Options parse(int argc, char** argv)
   const std::map<std::string, std::string> numeric = {
       {"--alpha", "alpha"}, {"--beta", "beta"}, {"--gamma", "gamma"}, {"--epsilon", "epsilon"},
       {"--time-step", "time_step"}, {"--iterations", "iterations"}, {"--roi", "roi"}, {"--saliency", "saliency"},
-      {"--refinement", "refinement"}};
+      {"--refinement", "refinement"}, {"--loop", "loop"}};
+  const std::map<std::string, FL::IO::Svg_mesh_style> styles = {
+      {"shaded", FL::IO::Svg_mesh_style::SHADED}, {"outline", FL::IO::Svg_mesh_style::OUTLINE}, {"none", FL::IO::Svg_mesh_style::NONE}};
   for(int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto value = [&]() -> std::string {
@@ -82,6 +93,12 @@ Options parse(int argc, char** argv)
     else if(a == "--measure") o.measure = value();
     else if(a == "--camera") o.camera = parse_point(value());
     else if(a == "--canyon-out") o.canyon_out = value();
+    else if(a == "--svg") o.svg = value();
+    else if(a == "--svg-style") {
+      const std::string style = value();
+      if(!styles.count(style)) throw Usage_error("--svg-style expects shaded, outline or none, got '" + style + "'");
+      o.svg_style = styles.at(style);
+    }
     else if(a == "--quiet" || a == "-q") o.quiet = true;
     else if(a == "-h" || a == "--help") { std::cout << usage; std::exit(0); }
     else if(numeric.count(a)) o.numbers[numeric.at(a)] = parse_number(a, value());
@@ -93,6 +110,10 @@ Options parse(int argc, char** argv)
   if(o.numbers.count("iterations")) {
     const double n = o.numbers["iterations"];
     if(!(n >= 0 && n <= 1e6 && n == std::floor(n))) throw Usage_error("--iterations expects a non-negative integer");
+  }
+  if(o.numbers.count("loop")) {
+    const double n = o.numbers["loop"];
+    if(!(n >= 0 && n <= 6 && n == std::floor(n))) throw Usage_error("--loop expects an integer from 0 to 6");
   }
   const std::string m = o.measure;
   if(m != "normals" && m != "mean" && m != "gaussian" && m != "contour" && m != "view" && m != "lightness" && m.rfind("scalar:", 0) != 0)
@@ -175,13 +196,43 @@ void write_lines(const std::vector<std::vector<K::Point_3> >& lines, const std::
   }
 }
 
+// The camera of the SVG drawing and of the view-dependent measures when --camera is not given.
 K::Point_3 default_camera(const Mesh& mesh)
 {
-  const auto box = CGAL::Polygon_mesh_processing::bbox(mesh);
-  const double d = std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
-                             CGAL::square(box.zmax() - box.zmin()));
-  return K::Point_3(0.5 * (box.xmin() + box.xmax()), 0.5 * (box.ymin() + box.ymax()), box.zmax() + 2 * d);
+  const auto c = FL::IO::automatic_svg_camera(CGAL::Polygon_mesh_processing::bbox(mesh));
+  return K::Point_3(c[0], c[1], c[2]);
 }
+
+// Opens the temporary file before the detection runs, so that a bad path fails at once and leaves nothing behind.
+class Svg_output
+{
+public:
+  explicit Svg_output(const std::string& path) : m_path(path), m_tmp(path + ".tmp")
+  {
+    if(path.empty()) return;
+    m_os.open(m_tmp);
+    if(!m_os) throw std::runtime_error("cannot write '" + path + "'");
+  }
+  ~Svg_output() { if(!m_path.empty() && !m_done) std::remove(m_tmp.c_str()); }
+  void write(const Mesh& mesh, const std::vector<std::vector<K::Point_3> >& lines, const K::Point_3& camera,
+             FL::IO::Svg_mesh_style style)
+  {
+    if(m_path.empty()) return;
+    FL::IO::Svg_options options;
+    options.camera = {{camera.x(), camera.y(), camera.z()}};
+    options.mesh_style = style;
+    options.title = "feature lines of " + m_path;
+    const bool ok = FL::IO::write_svg(m_os, mesh, lines, options);
+    m_os.close();
+    if(!ok || !m_os || std::rename(m_tmp.c_str(), m_path.c_str()) != 0) throw std::runtime_error("cannot write '" + m_path + "'");
+    m_done = true;
+  }
+
+private:
+  std::string m_path, m_tmp;
+  std::ofstream m_os;
+  bool m_done = false;
+};
 
 } // namespace
 
@@ -191,6 +242,10 @@ int main(int argc, char** argv)
     const Options o = parse(argc, argv);
     const auto t0 = std::chrono::steady_clock::now();
     Mesh mesh = read_mesh(o.input);
+    if(o.numbers.count("loop") && o.numbers.at("loop") > 0)
+      CGAL::Subdivision_method_3::Loop_subdivision(mesh, CGAL::parameters::number_of_iterations(int(o.numbers.at("loop"))));
+    Svg_output svg(o.svg);
+    const K::Point_3 camera = o.camera ? *o.camera : default_camera(mesh);
     auto z = mesh.add_property_map<Vertex, double>("v:feature_lines_canyon", 1.).first;
     auto number = [&](const char* key, double fallback) { return o.numbers.count(key) ? o.numbers.at(key) : fallback; };
     const FL::internal::Canyon_parameters defaults;
@@ -205,7 +260,7 @@ int main(int argc, char** argv)
                   .roi_threshold(number("roi", valley_defaults.roi_threshold))
                   .saliency_threshold(number("saliency", valley_defaults.saliency_threshold))
                   .refinement(number("refinement", 0.01))
-                  .camera_position(o.camera ? *o.camera : default_camera(mesh))
+                  .camera_position(camera)
                   .vertex_canyon_map(z)
                   .verbose(!quiet)
                   .visitor([quiet](std::size_t k, double change) {
@@ -216,13 +271,15 @@ int main(int argc, char** argv)
     if(!quiet) std::cerr << "\n";
     write_lines(lines, o.output);
     if(!o.canyon_out.empty()) write_canyon_mesh(mesh, z, o.canyon_out);
+    svg.write(mesh, lines, camera, o.svg_style);
     double length = 0.;
     for(const auto& l : lines)
       for(std::size_t i = 1; i < l.size(); ++i) length += std::sqrt(CGAL::squared_distance(l[i - 1], l[i]));
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if(!quiet)
       std::cout << o.input << ": " << mesh.number_of_vertices() << " vertices, " << lines.size()
-                << " feature lines, total length " << length << ", " << seconds << " s; wrote " << o.output << "\n";
+                << " feature lines, total length " << length << ", " << seconds << " s; wrote " << o.output
+                << (o.svg.empty() ? "" : " and " + o.svg) << "\n";
     return 0;
   } catch(const Usage_error& e) {
     std::cerr << "feature_lines: " << e.what() << "\n" << usage;

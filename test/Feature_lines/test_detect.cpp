@@ -248,4 +248,34 @@ TEST(Tool, RoundTripsItsOutputAndFailsCleanly)
   std::ifstream probe(bad_out);
   EXPECT_FALSE(probe.good());
 }
+
+TEST(Tool, DrawsTheVisibleLinesAsSvgAndFailsCleanlyOnABadSvgPath)
+{
+  Mesh m = test_meshes::to_mesh<Mesh>(cad_meshes::irregular_cube(10).soup);
+  const std::string dir = testing::TempDir();
+  ASSERT_TRUE(CGAL::IO::write_polygon_mesh(dir + "fl_svg_cube.off", m, CGAL::parameters::stream_precision(17)));
+  const std::string tool = FEATURE_LINES_TOOL, out = dir + "fl_svg_cube.polylines.txt", svg = dir + "fl_svg_cube.svg";
+  std::remove(svg.c_str());
+  ASSERT_EQ(std::system((tool + " " + dir + "fl_svg_cube.off -o " + out + " --svg " + svg + " --quiet").c_str()), 0);
+  std::ifstream is(svg);
+  const std::string text((std::istreambuf_iterator<char>(is)), std::istreambuf_iterator<char>());
+  Lines lines;
+  ASSERT_TRUE(FL::IO::read_polylines(out, lines));
+  // Seen from a corner, a cube hides 3 of its 12 edges: some lines are drawn, fewer pieces than lines
+  // would mean the hidden ones were culled (the crease lines are split at the 8 corners).
+  std::size_t pieces = 0;
+  for(std::size_t at = text.find("<path data-line="); at != std::string::npos; at = text.find("<path data-line=", at + 1)) ++pieces;
+  EXPECT_EQ(text.rfind("<?xml", 0), 0u);
+  EXPECT_NE(text.find("</svg>"), std::string::npos);
+  EXPECT_GE(pieces, 6u);
+  EXPECT_LT(pieces, lines.size());
+  // A folder that does not exist: non-zero exit, and neither output is written.
+  const std::string bad_out = dir + "fl_svg_bad.polylines.txt";
+  std::remove(bad_out.c_str());
+  EXPECT_NE(std::system((tool + " " + dir + "fl_svg_cube.off -o " + bad_out + " --svg " + dir +
+                         "no_such_dir/x.svg --quiet 2>/dev/null").c_str()), 0);
+  EXPECT_FALSE(std::ifstream(bad_out).good());
+  EXPECT_NE(std::system((tool + " " + dir + "fl_svg_cube.off -o " + bad_out + " --svg " + svg +
+                         " --svg-style nope --quiet 2>/dev/null").c_str()), 0);
+}
 #endif

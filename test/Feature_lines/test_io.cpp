@@ -280,3 +280,146 @@ TEST(PolylinesFiles, RefusedPolylinesLeaveAnExistingFileUntouched)
   expect_bitwise_equal(out, good);
   std::remove(fname.c_str());
 }
+
+// ---- SVG line drawings (CGAL/Feature_lines/IO/svg.h) ----
+#include <CGAL/Feature_lines/IO/svg.h>
+
+#include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/generators.h>
+
+#include <set>
+
+namespace {
+
+typedef CGAL::Surface_mesh<Point> Mesh;
+
+// The unit cube [0,1]^3, triangulated, and its 12 edges as two-point polylines.
+Mesh unit_cube()
+{
+  Mesh m;
+  CGAL::make_hexahedron(Point(0, 0, 0), Point(1, 0, 0), Point(1, 1, 0), Point(0, 1, 0), Point(0, 1, 1), Point(0, 0, 1),
+                        Point(1, 0, 1), Point(1, 1, 1), m);
+  CGAL::Polygon_mesh_processing::triangulate_faces(m);
+  return m;
+}
+
+Polylines cube_edges()
+{
+  Polylines edges;
+  for(int a = 0; a < 8; ++a)
+    for(int b = a + 1; b < 8; ++b)
+      if(((a ^ b) & ((a ^ b) - 1)) == 0) // corners differing in one coordinate
+        edges.push_back({Point(a & 1, (a >> 1) & 1, (a >> 2) & 1), Point(b & 1, (b >> 1) & 1, (b >> 2) & 1)});
+  return edges;
+}
+
+std::string svg_of(const Mesh& m, const Polylines& lines, const FLIO::Svg_options& options)
+{
+  std::ostringstream os;
+  EXPECT_TRUE(FLIO::write_svg(os, m, lines, options));
+  return os.str();
+}
+
+std::size_t count(const std::string& text, const std::string& what)
+{
+  std::size_t n = 0;
+  for(std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+  return n;
+}
+
+// The indices of the polylines drawn, one entry per visible piece (data-line="i" of the feature-lines group).
+std::multiset<int> drawn_lines(const std::string& svg)
+{
+  std::multiset<int> drawn;
+  const std::size_t group = svg.find("<g id=\"feature-lines\"");
+  EXPECT_NE(group, std::string::npos);
+  const std::string tag = "<path data-line=\"";
+  for(std::size_t at = svg.find(tag, group); at != std::string::npos; at = svg.find(tag, at + 1))
+    drawn.insert(std::stoi(svg.substr(at + tag.size())));
+  return drawn;
+}
+
+// Well-formed enough for a browser: one root, balanced groups, every path closed.
+void expect_xml_shape(const std::string& svg)
+{
+  EXPECT_EQ(svg.rfind("<?xml", 0), 0u);
+  EXPECT_EQ(count(svg, "<svg "), 1u);
+  EXPECT_EQ(svg.substr(svg.size() - 7), "</svg>\n");
+  EXPECT_EQ(count(svg, "<g "), count(svg, "</g>"));
+  EXPECT_EQ(count(svg, "<path "), count(svg, "\"/>\n") - 1); // every path and the background rect end with "/>
+}
+
+} // namespace
+
+TEST(WriteSvg, CubeFromACornerShowsExactlyTheNineEdgesAwayFromTheHiddenCorner)
+{
+  const Mesh cube = unit_cube();
+  const Polylines edges = cube_edges();
+  for(const Point eye : {Point(4, 4.5, 5), Point(-3, -3.5, -4)}) {
+    const Point hidden_corner = eye.x() > 0 ? Point(0, 0, 0) : Point(1, 1, 1);
+    FLIO::Svg_options options;
+    options.camera = {{eye.x(), eye.y(), eye.z()}};
+    for(auto style : {FLIO::Svg_mesh_style::SHADED, FLIO::Svg_mesh_style::NONE}) {
+      options.mesh_style = style;
+      const std::string svg = svg_of(cube, edges, options);
+      expect_xml_shape(svg);
+      std::multiset<int> expected;
+      for(std::size_t i = 0; i < edges.size(); ++i)
+        if(edges[i][0] != hidden_corner && edges[i][1] != hidden_corner) expected.insert(int(i));
+      EXPECT_EQ(expected.size(), 9u);
+      EXPECT_EQ(drawn_lines(svg), expected) << "camera " << eye; // each visible edge once, in one piece
+      EXPECT_EQ(count(svg, "<g id=\"mesh\""), style == FLIO::Svg_mesh_style::SHADED ? 1u : 0u);
+    }
+  }
+}
+
+TEST(WriteSvg, ALinePassingBehindTheCubeIsSplitInTwo)
+{
+  FLIO::Svg_options options;
+  options.camera = {{0.5, 0.5, 10.}};
+  options.target = {{0.5, 0.5, 0.5}};
+  options.up = {{0., 1., 0.}};
+  options.mesh_style = FLIO::Svg_mesh_style::NONE;
+  // At z = -1 the cube hides x in [-0.11, 1.11] from the camera; the line is longer on both sides.
+  const Polylines behind = {{Point(-2, 0.5, -1), Point(3, 0.5, -1)}};
+  EXPECT_EQ(drawn_lines(svg_of(unit_cube(), behind, options)), (std::multiset<int>{0, 0}));
+  const Polylines beside = {{Point(-2, -1, -1), Point(3, -1, -1)}}; // projects outside the cube: one piece
+  EXPECT_EQ(drawn_lines(svg_of(unit_cube(), beside, options)), (std::multiset<int>{0}));
+}
+
+TEST(WriteSvg, OutlineOfTheCubeIsItsSixSilhouetteEdgesAndShadingIsSmall)
+{
+  FLIO::Svg_options options;
+  options.camera = {{4., 4.5, 5.}};
+  options.mesh_style = FLIO::Svg_mesh_style::OUTLINE;
+  const std::string outline = svg_of(unit_cube(), Polylines(), options);
+  EXPECT_EQ(count(outline, "<g id=\"outline\""), 1u);
+  EXPECT_EQ(count(outline, "<g id=\"mesh\""), 0u);
+  const std::size_t group = outline.find("<g id=\"outline\"");
+  EXPECT_EQ(count(outline.substr(group), "M"), 6u); // the hexagon seen from a corner, one move per edge
+  // Shading: the three visible faces merge into at most one loop each (plus the outline).
+  options.mesh_style = FLIO::Svg_mesh_style::SHADED;
+  const std::string shaded = svg_of(unit_cube(), Polylines(), options);
+  const std::size_t mesh = shaded.find("<g id=\"mesh\""), end = shaded.find("</g>", mesh);
+  EXPECT_LE(count(shaded.substr(mesh, end - mesh), "Z"), 3u);
+  EXPECT_GE(count(shaded.substr(mesh, end - mesh), "Z"), 1u);
+}
+
+TEST(WriteSvg, BadCameraAndOptionsThrowAndAFailedFileReturnsFalse)
+{
+  const Mesh cube = unit_cube();
+  std::ostringstream os;
+  FLIO::Svg_options inside;
+  inside.camera = {{0.5, 0.5, 0.5}};
+  EXPECT_THROW(FLIO::write_svg(os, cube, cube_edges(), inside), std::invalid_argument);
+  FLIO::Svg_options nan_camera;
+  nan_camera.camera = {{std::nan(""), 0., 0.}};
+  EXPECT_THROW(FLIO::write_svg(os, cube, cube_edges(), nan_camera), std::invalid_argument);
+  FLIO::Svg_options narrow;
+  narrow.width = 0;
+  EXPECT_THROW(FLIO::write_svg(os, cube, cube_edges(), narrow), std::invalid_argument);
+  EXPECT_THROW(FLIO::write_svg(os, Mesh(), cube_edges()), std::invalid_argument);
+  EXPECT_FALSE(FLIO::write_svg(temp_file("no_such_dir/out.svg"), cube, cube_edges()));
+  EXPECT_TRUE(FLIO::write_svg(temp_file("cube.svg"), cube, cube_edges())); // the automatic camera
+}

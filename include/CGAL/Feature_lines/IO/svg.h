@@ -1,0 +1,471 @@
+// Copyright (c) 2026 CGAL Feature Lines contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Line drawings of feature lines as SVG: perspective projection for a camera, hidden parts removed
+// by occlusion tests against the mesh (CGAL's AABB_tree), over a light shading or silhouette of the mesh.
+
+#ifndef CGAL_FEATURE_LINES_IO_SVG_H
+#define CGAL_FEATURE_LINES_IO_SVG_H
+
+#include <CGAL/AABB_face_graph_triangle_primitive.h>
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/Bbox_3.h>
+#include <CGAL/Kernel_traits.h>
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/iterator.h>
+#include <CGAL/boost/graph/named_params_helper.h>
+#include <CGAL/number_utils.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Feature_lines {
+namespace IO {
+
+/*!
+ * \ingroup PkgFeatureLinesIO
+ * \brief how `write_svg()` draws the mesh under the feature lines.
+ */
+enum class Svg_mesh_style
+{
+  SHADED,  ///< visible triangles filled in light grey with a Lambert shade (lit from the camera), and the outline
+  OUTLINE, ///< only the visible silhouette and border edges of the mesh, in grey
+  NONE     ///< the feature lines alone
+};
+
+/*!
+ * \ingroup PkgFeatureLinesIO
+ * \brief the options of `write_svg()`. Lengths in the image are in pixels; lengths in space are
+ * fractions of the diagonal of the mesh's bounding box.
+ */
+struct Svg_options
+{
+  /// the eye of the perspective camera; none: `automatic_svg_camera()` of the mesh's bounding box
+  std::optional<std::array<double, 3> > camera;
+  /// the point the camera looks at; none: the centre of the mesh's bounding box
+  std::optional<std::array<double, 3> > target;
+  /// the direction that is up in the image (it must not be parallel to the viewing direction, else y or x is used)
+  std::array<double, 3> up = {{0., 0., 1.}};
+  /// the width of the image, at least 32; its height follows from the projected mesh
+  double width = 600.;
+  /// the stroke width of the feature lines
+  double line_width = 1.6;
+  /// the colour of the feature lines (any SVG colour)
+  std::string line_colour = "#000000";
+  /// how the mesh is drawn; `SHADED` falls back to `OUTLINE` above `max_shaded_faces`
+  Svg_mesh_style mesh_style = Svg_mesh_style::SHADED;
+  /// the largest number of faces drawn shaded (about 40 bytes each in the file)
+  std::size_t max_shaded_faces = 200000;
+  /// a point is hidden when a face lies between it and the camera farther than this from the point
+  double occlusion_tolerance = 1e-3;
+  /// the polylines are tested for visibility at points at most this far apart
+  double sample_spacing = 2e-3;
+  /// the title of the drawing (an SVG `<title>` element), if not empty
+  std::string title;
+};
+
+namespace internal {
+
+typedef std::array<double, 3> Vec;
+
+inline Vec sub(const Vec& a, const Vec& b) { return {{a[0] - b[0], a[1] - b[1], a[2] - b[2]}}; }
+inline Vec add_scaled(const Vec& a, const Vec& b, double t) { return {{a[0] + t * b[0], a[1] + t * b[1], a[2] + t * b[2]}}; }
+inline double dot(const Vec& a, const Vec& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+inline double norm(const Vec& a) { return std::sqrt(dot(a, a)); }
+inline Vec cross(const Vec& a, const Vec& b)
+{
+  return {{a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]}};
+}
+inline Vec unit(const Vec& a) { const double n = norm(a); return {{a[0] / n, a[1] / n, a[2] / n}}; }
+template <class P> Vec to_vec(const P& p) { return {{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())}}; }
+
+inline double diagonal(const Bbox_3& b)
+{
+  return std::sqrt(CGAL::square(b.xmax() - b.xmin()) + CGAL::square(b.ymax() - b.ymin()) + CGAL::square(b.zmax() - b.zmin()));
+}
+
+// A pinhole camera: image x to the right, image y downwards (SVG), depth along the viewing direction.
+class Svg_camera
+{
+public:
+  Svg_camera(const Vec& eye, const Vec& target, const Vec& up) : m_eye(eye)
+  {
+    m_forward = unit(sub(target, eye));
+    Vec right = cross(m_forward, up);
+    // Fall back to another up axis when `up` is (nearly) the viewing direction.
+    for(const Vec& other : {Vec{{0., 1., 0.}}, Vec{{1., 0., 0.}}})
+      if(norm(right) < 1e-6 * norm(up)) right = cross(m_forward, other);
+    m_right = unit(right);
+    m_up = cross(m_right, m_forward);
+  }
+  const Vec& eye() const { return m_eye; }
+  double depth(const Vec& p) const { return dot(sub(p, m_eye), m_forward); }
+  std::array<double, 2> project(const Vec& p) const
+  {
+    const Vec d = sub(p, m_eye);
+    const double z = dot(d, m_forward);
+    return {{dot(d, m_right) / z, -dot(d, m_up) / z}};
+  }
+
+private:
+  Vec m_eye, m_forward, m_right, m_up;
+};
+
+// Maps projected coordinates to pixels so that the mesh fills the width, with a margin.
+struct Svg_frame
+{
+  double x0 = 0., y0 = 0., scale = 1., margin = 8., width = 0., height = 0.;
+  std::array<double, 2> pixel(const std::array<double, 2>& q) const
+  {
+    return {{margin + (q[0] - x0) * scale, margin + (q[1] - y0) * scale}};
+  }
+};
+
+// Occlusion of points by the faces of the mesh, tested with one segment query per point.
+template <class TriangleMesh, class VPM>
+class Occlusion_test
+{
+  typedef typename boost::property_traits<VPM>::value_type Point;
+  typedef typename Kernel_traits<Point>::Kernel K;
+  typedef AABB_face_graph_triangle_primitive<TriangleMesh, VPM> Primitive;
+  typedef AABB_tree<AABB_traits<K, Primitive> > Tree;
+
+public:
+  Occlusion_test(const TriangleMesh& tm, VPM vpm, const Vec& eye, double tolerance)
+      : m_tree(faces(tm).first, faces(tm).second, tm, vpm), m_eye(eye), m_tolerance(tolerance)
+  {
+    m_tree.build(); // here rather than lazily at the first query
+  }
+  // Visible iff no face crosses the segment from the camera to the point moved `tolerance` towards the camera.
+  bool visible(const Vec& p) const
+  {
+    const Vec d = sub(m_eye, p);
+    const double length = norm(d);
+    if(length <= m_tolerance) return true;
+    const Vec q = add_scaled(p, d, m_tolerance / length);
+    const typename K::Segment_3 s(typename K::Point_3(q[0], q[1], q[2]), typename K::Point_3(m_eye[0], m_eye[1], m_eye[2]));
+    return !m_tree.do_intersect(s);
+  }
+
+private:
+  Tree m_tree;
+  Vec m_eye;
+  double m_tolerance;
+};
+
+// Short decimal numbers keep the file small: a tenth of a pixel is invisible.
+inline void write_pixel(std::ostream& os, const std::array<double, 2>& q)
+{
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.1f %.1f", q[0], q[1]);
+  os << buffer;
+}
+
+// The visible runs of a polyline, sampled at most `spacing` apart; each run keeps the polyline's
+// own vertices and its two end samples. Runs of a single sample are dropped (not drawable).
+template <class Occlusion>
+std::vector<std::vector<Vec> > visible_runs(const std::vector<Vec>& polyline, const Occlusion& occlusion, double spacing)
+{
+  std::vector<std::vector<Vec> > runs;
+  std::vector<Vec> run;
+  bool last_kept = true; // whether the last visible sample is already in `run`
+  Vec last{};
+  auto visit = [&](const Vec& p, bool is_vertex) {
+    if(occlusion.visible(p)) {
+      if(run.empty() || is_vertex) run.push_back(p), last_kept = true;
+      else last = p, last_kept = false;
+    } else {
+      if(!last_kept) run.push_back(last);
+      if(run.size() >= 2) runs.push_back(run);
+      run.clear();
+      last_kept = true;
+    }
+  };
+  for(std::size_t i = 0; i < polyline.size(); ++i) {
+    if(i > 0) {
+      const Vec d = sub(polyline[i], polyline[i - 1]);
+      const std::size_t n = static_cast<std::size_t>(std::ceil(norm(d) / spacing));
+      for(std::size_t k = 1; k < n; ++k) visit(add_scaled(polyline[i - 1], d, double(k) / n), false);
+    }
+    visit(polyline[i], true);
+  }
+  if(!last_kept) run.push_back(last);
+  if(run.size() >= 2) runs.push_back(run);
+  return runs;
+}
+
+inline void write_grey_path_start(std::ostream& os, int level, int levels)
+{
+  const int grey = 150 + (95 * level) / (levels - 1); // light greys only: the lines stay readable
+  char colour[16];
+  std::snprintf(colour, sizeof colour, "#%02x%02x%02x", grey, grey, grey);
+  // The stroke of the fill colour closes the hairline seams that anti-aliasing leaves between polygons.
+  os << "<path fill=\"" << colour << "\" stroke=\"" << colour << "\" d=\"";
+}
+
+// Light shading of the visible faces, quantized to a few grey levels. The faces whose centroid and corners
+// are all visible cannot overlap each other in the image, so the faces of one level are merged into
+// regions and written as their boundary loops (this keeps the file small). The partly hidden faces, near
+// silhouettes, are painted first, back to front, each on its own, and the fully visible regions cover
+// their hidden parts.
+template <class TriangleMesh, class VPM, class Occlusion>
+void write_shading(std::ostream& os, const TriangleMesh& tm, VPM vpm, const Svg_camera& camera, const Svg_frame& frame,
+                   const Occlusion& occlusion)
+{
+  typedef boost::graph_traits<TriangleMesh> GT;
+  const auto vim = get_initialized_vertex_index_map(tm);
+  const auto fim = get_initialized_face_index_map(tm);
+  const auto him = get_initialized_halfedge_index_map(tm);
+  auto pixel = [&](typename GT::vertex_descriptor v) { return frame.pixel(camera.project(to_vec(get(vpm, v)))); };
+  std::vector<char> vertex_visible(num_vertices(tm));
+  for(auto v : vertices(tm)) vertex_visible[get(vim, v)] = occlusion.visible(to_vec(get(vpm, v)));
+
+  const int levels = 12;
+  std::vector<int> region_level(num_faces(tm), -1); // -1: not in a merged region
+  struct Partial { double depth; int level; std::array<std::array<double, 2>, 3> corners; };
+  std::vector<Partial> partial;
+  for(auto f : faces(tm)) {
+    const auto h = halfedge(f, tm);
+    const std::array<typename GT::vertex_descriptor, 3> v = {{source(h, tm), target(h, tm), target(next(h, tm), tm)}};
+    std::array<Vec, 3> p;
+    for(int k = 0; k < 3; ++k) p[k] = to_vec(get(vpm, v[k]));
+    const Vec centroid = {{(p[0][0] + p[1][0] + p[2][0]) / 3, (p[0][1] + p[1][1] + p[2][1]) / 3, (p[0][2] + p[1][2] + p[2][2]) / 3}};
+    const Vec n = cross(sub(p[1], p[0]), sub(p[2], p[0]));
+    const Vec to_eye = sub(camera.eye(), centroid);
+    if(norm(n) == 0. || !occlusion.visible(centroid)) continue; // hidden faces need no painting
+    // Lambert shade lit from the camera; both sides lit alike, so the orientation of the mesh does not matter.
+    const double cosine = std::abs(dot(n, to_eye)) / (norm(n) * norm(to_eye));
+    const int level = (std::min)(levels - 1, int(cosine * levels));
+    if(vertex_visible[get(vim, v[0])] && vertex_visible[get(vim, v[1])] && vertex_visible[get(vim, v[2])])
+      region_level[get(fim, f)] = level;
+    else
+      partial.push_back(Partial{camera.depth(centroid), level, {{pixel(v[0]), pixel(v[1]), pixel(v[2])}}});
+  }
+  std::sort(partial.begin(), partial.end(), [](const Partial& a, const Partial& b) { return a.depth > b.depth; });
+
+  os << "<g id=\"mesh\" stroke-width=\"0.6\" stroke-linejoin=\"round\" fill-rule=\"evenodd\">\n";
+  for(std::size_t i = 0; i < partial.size();) {
+    const int level = partial[i].level;
+    write_grey_path_start(os, level, levels);
+    for(; i < partial.size() && partial[i].level == level; ++i) {
+      for(int k = 0; k < 3; ++k) os << (k == 0 ? "M" : "L"), write_pixel(os, partial[i].corners[k]);
+      os << "Z";
+    }
+    os << "\"/>\n";
+  }
+  // The boundary loops of each level's region: halfedges of a region face whose opposite face is not in it.
+  auto level_of = [&](typename GT::halfedge_descriptor h) {
+    return is_border(h, tm) ? -1 : region_level[get(fim, face(h, tm))];
+  };
+  std::vector<char> traced(num_halfedges(tm), 0);
+  for(int level = 0; level < levels; ++level) {
+    bool started = false;
+    for(auto start : halfedges(tm)) {
+      if(level_of(start) != level || level_of(opposite(start, tm)) == level || traced[get(him, start)]) continue;
+      if(!started) write_grey_path_start(os, level, levels), started = true;
+      auto h = start;
+      os << "M";
+      std::size_t steps = 0;
+      do {
+        traced[get(him, h)] = 1;
+        if(h != start) os << "L";
+        write_pixel(os, pixel(source(h, tm)));
+        h = next(h, tm); // turn around target(h) to the next boundary halfedge of the region
+        while(level_of(opposite(h, tm)) == level) h = next(opposite(h, tm), tm);
+      } while(h != start && ++steps < traced.size());
+      os << "Z";
+    }
+    if(started) os << "\"/>\n";
+  }
+  os << "</g>\n";
+}
+
+// Silhouette edges (between a face turned to the camera and one turned away) and border edges.
+template <class TriangleMesh, class VPM>
+std::vector<std::vector<Vec> > outline_edges(const TriangleMesh& tm, VPM vpm, const Svg_camera& camera)
+{
+  auto faces_camera = [&](typename boost::graph_traits<TriangleMesh>::halfedge_descriptor h) {
+    const Vec a = to_vec(get(vpm, source(h, tm))), b = to_vec(get(vpm, target(h, tm)));
+    const Vec c = to_vec(get(vpm, target(next(h, tm), tm)));
+    return dot(cross(sub(b, a), sub(c, a)), sub(camera.eye(), a)) > 0;
+  };
+  std::vector<std::vector<Vec> > result;
+  for(auto e : edges(tm)) {
+    const auto h = halfedge(e, tm), o = opposite(h, tm);
+    if(is_border(h, tm) || is_border(o, tm) || faces_camera(h) != faces_camera(o))
+      result.push_back(std::vector<Vec>{to_vec(get(vpm, source(h, tm))), to_vec(get(vpm, target(h, tm)))});
+  }
+  return result;
+}
+
+template <class Occlusion>
+void write_lines(std::ostream& os, const std::vector<std::vector<Vec> >& lines, const Svg_camera& camera,
+                 const Svg_frame& frame, const Occlusion& occlusion, double spacing, bool one_path_per_run)
+{
+  std::size_t index = 0;
+  bool open = false;
+  for(const auto& line : lines) {
+    for(const auto& run : visible_runs(line, occlusion, spacing)) {
+      if(one_path_per_run) os << "<path data-line=\"" << index << "\" d=\"";
+      else if(!open) os << "<path d=\"", open = true;
+      for(std::size_t k = 0; k < run.size(); ++k) {
+        os << (k == 0 ? "M" : "L");
+        write_pixel(os, frame.pixel(camera.project(run[k])));
+      }
+      if(one_path_per_run) os << "\"/>\n";
+    }
+    ++index;
+  }
+  if(open) os << "\"/>\n";
+}
+
+inline std::string escape_xml(const std::string& text)
+{
+  std::string out;
+  for(char c : text) {
+    if(c == '<') out += "&lt;";
+    else if(c == '>') out += "&gt;";
+    else if(c == '&') out += "&amp;";
+    else if(c == '"') out += "&quot;";
+    else out += c;
+  }
+  return out;
+}
+
+} // namespace internal
+
+/*!
+ * \ingroup PkgFeatureLinesIO
+ * \brief the camera that `write_svg()` uses when none is given: seen from the centre of `box` along the oblique
+ * direction (1, -1.5, 1) (from the front right, above, with z up), at 1.8 times the diagonal of `box`, which
+ * leaves the whole box in a field of view of about 32 degrees.
+ */
+inline std::array<double, 3> automatic_svg_camera(const Bbox_3& box)
+{
+  const internal::Vec centre = {{0.5 * (box.xmin() + box.xmax()), 0.5 * (box.ymin() + box.ymax()), 0.5 * (box.zmin() + box.zmax())}};
+  const double distance = 1.8 * internal::diagonal(box);
+  return internal::add_scaled(centre, internal::unit({{1., -1.5, 1.}}), distance);
+}
+
+/*!
+ * \ingroup PkgFeatureLinesIO
+ * \brief writes an SVG line drawing of `polylines` on `tm` to `os`: the polylines are projected for a perspective
+ * camera, their hidden parts are removed, and they are drawn over a light shading or the silhouette of `tm`.
+ *
+ * Each polyline is sampled at most `Svg_options::sample_spacing` apart; a sample is visible when the segment from
+ * it (moved `Svg_options::occlusion_tolerance` towards the camera) to the camera crosses no face of `tm`, as an
+ * `AABB_tree` of the faces tells. A polyline is split where its visibility changes, and each visible piece becomes
+ * one `<path data-line="i">` element of the group `<g id="feature-lines">`, where `i` is the index of the
+ * polyline in `polylines`. The shaded mesh is the group `<g id="mesh">` (faces sorted back to front, grouped by
+ * grey level), the visible silhouette and border edges the group `<g id="outline">`.
+ *
+ * \tparam TriangleMesh a model of `FaceListGraph` whose faces are triangles
+ * \tparam PolylineRange a range of ranges of points with `x()`, `y()`, `z()` (e.g. the output of `detect_feature_lines()`)
+ *
+ * \param os the output stream
+ * \param tm the mesh the polylines lie on; it is the occluder and the background
+ * \param polylines the lines to draw
+ * \param options the camera, the image size and the style (see `Svg_options`)
+ *
+ * \returns `true` on success, `false` if writing to `os` failed
+ * \throws std::invalid_argument if `tm` has no faces, if an option is not finite or not positive, or if a vertex of
+ * `tm` is not in front of the camera (the camera must be outside the mesh, looking at it)
+ */
+template <class TriangleMesh, class PolylineRange>
+bool write_svg(std::ostream& os, const TriangleMesh& tm, const PolylineRange& polylines, const Svg_options& options = Svg_options())
+{
+  using namespace internal;
+  typedef typename boost::property_map<TriangleMesh, CGAL::vertex_point_t>::const_type VPM;
+  VPM vpm = get(CGAL::vertex_point, tm);
+  Bbox_3 box;
+  for(auto v : vertices(tm)) box += get(vpm, v).bbox();
+  if(faces(tm).first == faces(tm).second) throw std::invalid_argument("write_svg: the mesh has no faces");
+  const double diag = diagonal(box);
+  auto finite = [](const Vec& v) { return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]); };
+  const Vec eye = options.camera ? *options.camera : automatic_svg_camera(box);
+  const Vec target = options.target ? *options.target
+                                    : Vec{{0.5 * (box.xmin() + box.xmax()), 0.5 * (box.ymin() + box.ymax()), 0.5 * (box.zmin() + box.zmax())}};
+  if(!finite(eye) || !finite(target) || !finite(options.up) || norm(sub(target, eye)) == 0. || norm(options.up) == 0.)
+    throw std::invalid_argument("write_svg: the camera, target and up vector must be finite, the camera distinct from the target");
+  if(!(options.width >= 32) || !(options.line_width > 0) || !(options.occlusion_tolerance >= 0) || !(options.sample_spacing > 0) ||
+     !std::isfinite(options.width) || !std::isfinite(options.sample_spacing))
+    throw std::invalid_argument("write_svg: width must be at least 32, line_width and sample_spacing positive, occlusion_tolerance >= 0");
+  if(!(diag > 0) || !std::isfinite(diag)) throw std::invalid_argument("write_svg: the mesh has no finite extent");
+
+  const Svg_camera camera(eye, target, options.up);
+  // Fit the projected mesh into the image.
+  double xmin = HUGE_VAL, xmax = -HUGE_VAL, ymin = HUGE_VAL, ymax = -HUGE_VAL;
+  for(auto v : vertices(tm)) {
+    const Vec p = to_vec(get(vpm, v));
+    if(!(camera.depth(p) > 1e-6 * diag))
+      throw std::invalid_argument("write_svg: the camera must be outside the mesh, with the whole mesh in front of it");
+    const auto q = camera.project(p);
+    xmin = (std::min)(xmin, q[0]); xmax = (std::max)(xmax, q[0]);
+    ymin = (std::min)(ymin, q[1]); ymax = (std::max)(ymax, q[1]);
+  }
+  Svg_frame frame;
+  const double available = options.width - 2 * frame.margin;
+  frame.scale = available / (std::max)((std::max)(xmax - xmin, ymax - ymin), 1e-12); // at most a square image
+  frame.x0 = 0.5 * (xmin + xmax) - 0.5 * available / frame.scale;
+  frame.y0 = ymin;
+  frame.width = options.width;
+  frame.height = std::ceil((ymax - ymin) * frame.scale + 2 * frame.margin);
+
+  const Occlusion_test<TriangleMesh, VPM> occlusion(tm, vpm, eye, options.occlusion_tolerance * diag);
+  const double spacing = options.sample_spacing * diag;
+
+  os << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+     << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << frame.width << "\" height=\"" << frame.height
+     << "\" viewBox=\"0 0 " << frame.width << " " << frame.height << "\">\n";
+  if(!options.title.empty()) os << "<title>" << escape_xml(options.title) << "</title>\n";
+  os << "<rect width=\"100%\" height=\"100%\" fill=\"#ffffff\"/>\n";
+
+  Svg_mesh_style style = options.mesh_style;
+  if(style == Svg_mesh_style::SHADED && num_faces(tm) > options.max_shaded_faces) style = Svg_mesh_style::OUTLINE;
+  if(style == Svg_mesh_style::SHADED) write_shading(os, tm, vpm, camera, frame, occlusion);
+  if(style != Svg_mesh_style::NONE) {
+    os << "<g id=\"outline\" fill=\"none\" stroke=\"#9a9a9a\" stroke-width=\"0.8\" stroke-linecap=\"round\">\n";
+    write_lines(os, outline_edges(tm, vpm, camera), camera, frame, occlusion, spacing, false);
+    os << "</g>\n";
+  }
+
+  std::vector<std::vector<Vec> > lines;
+  for(const auto& polyline : polylines) {
+    lines.emplace_back();
+    for(const auto& p : polyline) lines.back().push_back(to_vec(p));
+  }
+  os << "<g id=\"feature-lines\" fill=\"none\" stroke=\"" << escape_xml(options.line_colour) << "\" stroke-width=\""
+     << options.line_width << "\" stroke-linecap=\"round\" stroke-linejoin=\"round\">\n";
+  write_lines(os, lines, camera, frame, occlusion, spacing, true);
+  os << "</g>\n</svg>\n";
+  return bool(os.flush());
+}
+
+/*!
+ * \ingroup PkgFeatureLinesIO
+ * \brief writes an SVG line drawing of `polylines` on `tm` to the file `filename`; see the stream overload.
+ * \returns `true` on success, `false` if the file cannot be written
+ */
+template <class TriangleMesh, class PolylineRange>
+bool write_svg(const std::string& filename, const TriangleMesh& tm, const PolylineRange& polylines,
+               const Svg_options& options = Svg_options())
+{
+  std::ofstream os(filename);
+  return os && write_svg(os, tm, polylines, options);
+}
+
+} // namespace IO
+} // namespace Feature_lines
+} // namespace CGAL
+
+#endif // CGAL_FEATURE_LINES_IO_SVG_H
