@@ -3,7 +3,7 @@
 //   feature_lines INPUT [-o OUT.polylines.txt] [--measure normals|mean|gaussian|contour|view|lightness|scalar:NAME]
 //                 [--camera X,Y,Z] [--alpha A] [--beta B] [--gamma G] [--epsilon E] [--time-step T]
 //                 [--iterations N] [--roi R] [--saliency S] [--refinement F] [--canyon-out MESH.ply]
-//                 [--svg OUT.svg] [--svg-style shaded|outline|none] [--loop N] [--quiet]
+//                 [--svg OUT.svg] [--svg-style shaded|outline|none] [--up X,Y,Z] [--loop N] [--quiet]
 //
 // Reads any mesh CGAL::IO::read_polygon_mesh reads (OFF, OBJ, PLY, STL, ...), triangulates polygon
 // faces, detects the feature lines and writes them in CGAL's polylines format; --svg also draws the
@@ -42,7 +42,7 @@ const char* usage =
     "usage: feature_lines INPUT [-o OUT.polylines.txt] [--measure mean|gaussian|contour|view|lightness|scalar:NAME]\n"
     "                     [--camera X,Y,Z] [--alpha A] [--beta B] [--gamma G] [--epsilon E] [--time-step T]\n"
     "                     [--iterations N] [--roi R] [--saliency S] [--refinement F] [--canyon-out MESH.ply]\n"
-    "                     [--svg OUT.svg] [--svg-style shaded|outline|none] [--loop N] [--quiet]\n"
+    "                     [--svg OUT.svg] [--svg-style shaded|outline|none] [--up X,Y,Z] [--loop N] [--quiet]\n"
     "  --measure: u0 (default normals); --refinement: internal subdivision to a mean edge of F x bbox diagonal (0: off)\n"
     "  --svg: line drawing of the visible lines for --camera (default: an oblique view of the bounding box)\n"
     "  --loop: N steps of Loop subdivision of the input first (4^N times the faces)\n";
@@ -52,6 +52,7 @@ struct Options
   std::string input, output, measure = "normals", canyon_out, svg;
   FL::IO::Svg_mesh_style svg_style = FL::IO::Svg_mesh_style::SHADED;
   std::optional<K::Point_3> camera;
+  K::Point_3 up = K::Point_3(0, 0, 1); // the direction that is up in the SVG drawing
   std::map<std::string, double> numbers; // --alpha etc.
   bool quiet = false;
 };
@@ -65,13 +66,13 @@ double parse_number(const std::string& option, const std::string& text)
   return x;
 }
 
-K::Point_3 parse_point(const std::string& text)
+K::Point_3 parse_point(const std::string& option, const std::string& text)
 {
   std::stringstream ss(text);
   std::string a, b, c, rest;
   if(!std::getline(ss, a, ',') || !std::getline(ss, b, ',') || !std::getline(ss, c, ',') || std::getline(ss, rest))
-    throw Usage_error("option --camera expects X,Y,Z, got '" + text + "'");
-  return K::Point_3(parse_number("--camera", a), parse_number("--camera", b), parse_number("--camera", c));
+    throw Usage_error("option " + option + " expects X,Y,Z, got '" + text + "'");
+  return K::Point_3(parse_number(option, a), parse_number(option, b), parse_number(option, c));
 }
 
 Options parse(int argc, char** argv)
@@ -91,7 +92,11 @@ Options parse(int argc, char** argv)
     };
     if(a == "-o" || a == "--output") o.output = value();
     else if(a == "--measure") o.measure = value();
-    else if(a == "--camera") o.camera = parse_point(value());
+    else if(a == "--camera") o.camera = parse_point(a, value());
+    else if(a == "--up") {
+      o.up = parse_point(a, value());
+      if(o.up == CGAL::ORIGIN) throw Usage_error("--up expects a non-zero direction");
+    }
     else if(a == "--canyon-out") o.canyon_out = value();
     else if(a == "--svg") o.svg = value();
     else if(a == "--svg-style") {
@@ -126,6 +131,19 @@ Options parse(int argc, char** argv)
   return o;
 }
 
+// CGAL 5.5's Surface_mesh PLY reader uses the face indices of the file unchecked (a heap overflow,
+// found by the fuzzer): the file is checked with the generic soup reader first.
+bool ply_indices_in_range(const std::string& path)
+{
+  std::vector<K::Point_3> points;
+  std::vector<std::vector<std::size_t> > polygons;
+  std::ifstream is(path, std::ios::binary);
+  if(!CGAL::IO::read_PLY(is, points, polygons)) return false;
+  for(const auto& polygon : polygons)
+    for(std::size_t i : polygon) if(i >= points.size()) return false;
+  return true;
+}
+
 Mesh read_mesh(const std::string& path)
 {
   Mesh mesh;
@@ -135,7 +153,8 @@ Mesh read_mesh(const std::string& path)
   // The stream overload of read_PLY is Surface_mesh's own: it keeps vertex colours ("v:color") and
   // other vertex properties (for --measure scalar:NAME); the file-name overload is the generic one.
   std::ifstream ply(path, std::ios::binary);
-  const bool ok = (ext == "ply" || ext == "PLY") ? CGAL::IO::read_PLY(ply, mesh) : CGAL::IO::read_polygon_mesh(path, mesh);
+  const bool is_ply = ext == "ply" || ext == "PLY";
+  const bool ok = is_ply ? ply_indices_in_range(path) && CGAL::IO::read_PLY(ply, mesh) : CGAL::IO::read_polygon_mesh(path, mesh);
   if(!ok) throw std::runtime_error("cannot read a polygon mesh from '" + path + "' (unknown format or invalid mesh)");
   if(mesh.number_of_faces() == 0) throw std::runtime_error("'" + path + "' has no faces");
   if(!CGAL::is_triangle_mesh(mesh) && !CGAL::Polygon_mesh_processing::triangulate_faces(mesh))
@@ -197,9 +216,9 @@ void write_lines(const std::vector<std::vector<K::Point_3> >& lines, const std::
 }
 
 // The camera of the SVG drawing and of the view-dependent measures when --camera is not given.
-K::Point_3 default_camera(const Mesh& mesh)
+K::Point_3 default_camera(const Mesh& mesh, const K::Point_3& up)
 {
-  const auto c = FL::IO::automatic_svg_camera(CGAL::Polygon_mesh_processing::bbox(mesh));
+  const auto c = FL::IO::automatic_svg_camera(CGAL::Polygon_mesh_processing::bbox(mesh), {{up.x(), up.y(), up.z()}});
   return K::Point_3(c[0], c[1], c[2]);
 }
 
@@ -215,11 +234,12 @@ public:
   }
   ~Svg_output() { if(!m_path.empty() && !m_done) std::remove(m_tmp.c_str()); }
   void write(const Mesh& mesh, const std::vector<std::vector<K::Point_3> >& lines, const K::Point_3& camera,
-             FL::IO::Svg_mesh_style style)
+             const K::Point_3& up, FL::IO::Svg_mesh_style style)
   {
     if(m_path.empty()) return;
     FL::IO::Svg_options options;
     options.camera = {{camera.x(), camera.y(), camera.z()}};
+    options.up = {{up.x(), up.y(), up.z()}};
     options.mesh_style = style;
     options.title = "feature lines of " + m_path;
     const bool ok = FL::IO::write_svg(m_os, mesh, lines, options);
@@ -245,7 +265,7 @@ int main(int argc, char** argv)
     if(o.numbers.count("loop") && o.numbers.at("loop") > 0)
       CGAL::Subdivision_method_3::Loop_subdivision(mesh, CGAL::parameters::number_of_iterations(int(o.numbers.at("loop"))));
     Svg_output svg(o.svg);
-    const K::Point_3 camera = o.camera ? *o.camera : default_camera(mesh);
+    const K::Point_3 camera = o.camera ? *o.camera : default_camera(mesh, o.up);
     auto z = mesh.add_property_map<Vertex, double>("v:feature_lines_canyon", 1.).first;
     auto number = [&](const char* key, double fallback) { return o.numbers.count(key) ? o.numbers.at(key) : fallback; };
     const FL::internal::Canyon_parameters defaults;
@@ -271,7 +291,7 @@ int main(int argc, char** argv)
     if(!quiet) std::cerr << "\n";
     write_lines(lines, o.output);
     if(!o.canyon_out.empty()) write_canyon_mesh(mesh, z, o.canyon_out);
-    svg.write(mesh, lines, camera, o.svg_style);
+    svg.write(mesh, lines, camera, o.up, o.svg_style);
     double length = 0.;
     for(const auto& l : lines)
       for(std::size_t i = 1; i < l.size(); ++i) length += std::sqrt(CGAL::squared_distance(l[i - 1], l[i]));

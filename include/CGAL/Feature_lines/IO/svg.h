@@ -50,7 +50,7 @@ enum class Svg_mesh_style
  */
 struct Svg_options
 {
-  /// the eye of the perspective camera; none: `automatic_svg_camera()` of the mesh's bounding box
+  /// the eye of the perspective camera; none: `automatic_svg_camera()` of the mesh's bounding box and `up`
   std::optional<std::array<double, 3> > camera;
   /// the point the camera looks at; none: the centre of the mesh's bounding box
   std::optional<std::array<double, 3> > target;
@@ -230,7 +230,29 @@ void write_shading(std::ostream& os, const TriangleMesh& tm, VPM vpm, const Svg_
   std::vector<char> vertex_visible(num_vertices(tm));
   for(auto v : vertices(tm)) vertex_visible[get(vim, v)] = occlusion.visible(to_vec(get(vpm, v)));
 
-  const int levels = 12;
+  // Area vectors of the faces, for smooth shading.
+  std::vector<Vec> area(num_faces(tm));
+  for(auto f : faces(tm)) {
+    const auto h = halfedge(f, tm);
+    const Vec a = to_vec(get(vpm, source(h, tm))), b = to_vec(get(vpm, target(h, tm)));
+    area[get(fim, f)] = cross(sub(b, a), sub(to_vec(get(vpm, target(next(h, tm), tm))), a));
+  }
+  // The Lambert shade at a corner of `f`, lit from the camera, with the normal averaged over the faces around
+  // the corner that make less than 40 degrees with `f`: smooth surfaces get smooth bands (few, large regions),
+  // creases stay sharp. Both sides are lit alike, so the orientation of the mesh does not matter.
+  auto corner_shade = [&](typename GT::face_descriptor f, typename GT::halfedge_descriptor at) {
+    const Vec nf = unit(area[get(fim, f)]);
+    Vec n = {{0., 0., 0.}};
+    for(auto g : faces_around_target(at, tm)) {
+      if(g == GT::null_face()) continue;
+      const Vec& ng = area[get(fim, g)];
+      if(norm(ng) > 0 && dot(nf, ng) > 0.766 * norm(ng)) n = add_scaled(n, ng, 1.);
+    }
+    const Vec to_eye = sub(camera.eye(), to_vec(get(vpm, target(at, tm))));
+    return norm(n) > 0 ? std::abs(dot(n, to_eye)) / (norm(n) * norm(to_eye)) : 0.;
+  };
+
+  const int levels = 6;
   std::vector<int> region_level(num_faces(tm), -1); // -1: not in a merged region
   struct Partial { double depth; int level; std::array<std::array<double, 2>, 3> corners; };
   std::vector<Partial> partial;
@@ -240,11 +262,8 @@ void write_shading(std::ostream& os, const TriangleMesh& tm, VPM vpm, const Svg_
     std::array<Vec, 3> p;
     for(int k = 0; k < 3; ++k) p[k] = to_vec(get(vpm, v[k]));
     const Vec centroid = {{(p[0][0] + p[1][0] + p[2][0]) / 3, (p[0][1] + p[1][1] + p[2][1]) / 3, (p[0][2] + p[1][2] + p[2][2]) / 3}};
-    const Vec n = cross(sub(p[1], p[0]), sub(p[2], p[0]));
-    const Vec to_eye = sub(camera.eye(), centroid);
-    if(norm(n) == 0. || !occlusion.visible(centroid)) continue; // hidden faces need no painting
-    // Lambert shade lit from the camera; both sides lit alike, so the orientation of the mesh does not matter.
-    const double cosine = std::abs(dot(n, to_eye)) / (norm(n) * norm(to_eye));
+    if(norm(area[get(fim, f)]) == 0. || !occlusion.visible(centroid)) continue; // hidden faces need no painting
+    const double cosine = (corner_shade(f, h) + corner_shade(f, next(h, tm)) + corner_shade(f, prev(h, tm))) / 3;
     const int level = (std::min)(levels - 1, int(cosine * levels));
     if(vertex_visible[get(vim, v[0])] && vertex_visible[get(vim, v[1])] && vertex_visible[get(vim, v[2])])
       region_level[get(fim, f)] = level;
@@ -347,14 +366,25 @@ inline std::string escape_xml(const std::string& text)
 /*!
  * \ingroup PkgFeatureLinesIO
  * \brief the camera that `write_svg()` uses when none is given: seen from the centre of `box` along the oblique
- * direction (1, -1.5, 1) (from the front right, above, with z up), at 1.8 times the diagonal of `box`, which
- * leaves the whole box in a field of view of about 32 degrees.
+ * direction (1, -1.5, 1) of a frame whose third axis is `up` (with `up` = z: from the front right, above), at 1.8
+ * times the diagonal of `box`, which leaves the whole box in a field of view of about 32 degrees.
+ * \param box the bounding box to look at
+ * \param up the direction that is up in the image (not zero)
  */
-inline std::array<double, 3> automatic_svg_camera(const Bbox_3& box)
+inline std::array<double, 3> automatic_svg_camera(const Bbox_3& box, const std::array<double, 3>& up = {{0., 0., 1.}})
 {
-  const internal::Vec centre = {{0.5 * (box.xmin() + box.xmax()), 0.5 * (box.ymin() + box.ymax()), 0.5 * (box.zmin() + box.zmax())}};
-  const double distance = 1.8 * internal::diagonal(box);
-  return internal::add_scaled(centre, internal::unit({{1., -1.5, 1.}}), distance);
+  using namespace internal;
+  const Vec centre = {{0.5 * (box.xmin() + box.xmax()), 0.5 * (box.ymin() + box.ymax()), 0.5 * (box.zmin() + box.zmax())}};
+  // A right-handed frame (ex, ey, ez = up); with up = z it is (x, y, z).
+  const Vec ez = unit(up);
+  int helper = 0; // the coordinate axis least aligned with up, the first one on ties
+  for(int i = 1; i < 3; ++i)
+    if(std::abs(ez[i]) < std::abs(ez[helper]) - 1e-12) helper = i;
+  Vec h = {{0., 0., 0.}};
+  h[helper] = 1.;
+  const Vec ex = unit(add_scaled(h, ez, -dot(h, ez))), ey = cross(ez, ex);
+  const Vec direction = unit(add_scaled(add_scaled(ex, ey, -1.5), ez, 1.));
+  return add_scaled(centre, direction, 1.8 * diagonal(box));
 }
 
 /*!
@@ -392,7 +422,8 @@ bool write_svg(std::ostream& os, const TriangleMesh& tm, const PolylineRange& po
   if(faces(tm).first == faces(tm).second) throw std::invalid_argument("write_svg: the mesh has no faces");
   const double diag = diagonal(box);
   auto finite = [](const Vec& v) { return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]); };
-  const Vec eye = options.camera ? *options.camera : automatic_svg_camera(box);
+  if(!finite(options.up) || norm(options.up) == 0.) throw std::invalid_argument("write_svg: the up vector must be finite and not zero");
+  const Vec eye = options.camera ? *options.camera : automatic_svg_camera(box, options.up);
   const Vec target = options.target ? *options.target
                                     : Vec{{0.5 * (box.xmin() + box.xmax()), 0.5 * (box.ymin() + box.ymax()), 0.5 * (box.zmin() + box.zmax())}};
   if(!finite(eye) || !finite(target) || !finite(options.up) || norm(sub(target, eye)) == 0. || norm(options.up) == 0.)
