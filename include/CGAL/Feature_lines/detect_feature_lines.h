@@ -38,6 +38,9 @@ namespace Feature_lines {
  * \tparam TriangleMesh a model of `FaceListGraph` and `HalfedgeListGraph` (e.g. `Surface_mesh`, `Polyhedron_3`)
  * \tparam PolylineOutputIterator an output iterator accepting `std::vector<GT::Point_3>` (closed iff `front() == back()`)
  *
+ * \param tm the triangle mesh
+ * \param out receives the polylines
+ * \param np optional named parameters:
  * \cgalNamedParamsBegin
  *   \cgalParamNBegin{measure} \cgalParamDescription{the built-in measure u0, when no `vertex_measure_map` is given}
  *     \cgalParamType{`Measure`} \cgalParamDefault{`Measure::NORMALS` (the paper's default is `Measure::MEAN_CURVATURE`;

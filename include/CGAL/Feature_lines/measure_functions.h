@@ -108,7 +108,11 @@ void compute_mean_curvature(const TriangleMesh& tm, VertexScalarMap curvature,
  * (\f$2\pi - \sum\theta\f$, or \f$\pi - \sum\theta\f$ on the border) divided by the mixed area \f$A_M\f$.
  * On a closed mesh \f$\sum_i K_i A_M(v_i) = 2\pi\chi\f$ exactly (Gauss–Bonnet). Vertices without area get 0.
  *
- * Same template parameters, named parameters and exceptions as `compute_mean_curvature()`.
+ * \param tm the triangle mesh
+ * \param curvature the output map (1/area units)
+ * \param np optional named parameters: `vertex_point_map`, as for `compute_mean_curvature()`
+ *
+ * Same template parameters and exceptions as `compute_mean_curvature()`.
  */
 template <class TriangleMesh, class VertexScalarMap, class NP = parameters::Default_named_parameters>
 void compute_gaussian_curvature(const TriangleMesh& tm, VertexScalarMap curvature,
@@ -125,9 +129,12 @@ void compute_gaussian_curvature(const TriangleMesh& tm, VertexScalarMap curvatur
  * Values lie in [-1, 1]; feature lines of this measure look like suggestive contours.
  *
  * \tparam Point a point type with `x()`, `y()`, `z()` (e.g. the kernel's `Point_3`)
+ * \param tm the triangle mesh
  * \param camera the camera position, in the coordinates of the mesh
+ * \param alignment the output map, values in [-1, 1]
+ * \param np optional named parameters: `vertex_point_map`, as for `compute_mean_curvature()`
  *
- * Other parameters as for `compute_mean_curvature()`.
+ * Other template parameters and exceptions as for `compute_mean_curvature()`.
  */
 template <class TriangleMesh, class Point, class VertexScalarMap, class NP = parameters::Default_named_parameters>
 void compute_view_alignment(const TriangleMesh& tm, const Point& camera, VertexScalarMap alignment,
@@ -142,6 +149,10 @@ void compute_view_alignment(const TriangleMesh& tm, const Point& camera, VertexS
  * \brief computes the contour intensity (5.1): 1 at vertices where \f$|n\cdot\hat v| < \delta\f$, 0 elsewhere,
  * for a perspective camera at `camera` (\f$\hat v\f$ as in `compute_view_alignment()`).
  *
+ * \param tm the triangle mesh
+ * \param camera the camera position, in the coordinates of the mesh
+ * \param intensity the output map, values 0 or 1
+ * \param np optional named parameters:
  * \cgalNamedParamsBegin
  *   \cgalParamNBegin{contour_threshold}
  *     \cgalParamDescription{the threshold \f$\delta\f$ of (5.1)}
@@ -168,6 +179,10 @@ void compute_contour_intensity(const TriangleMesh& tm, const Point& camera, Vert
  *
  * \tparam VertexColorMap a `ReadablePropertyMap` from vertices to `CGAL::IO::Color` (as read from PLY or OFF
  *         into a `Surface_mesh` `"v:color"` map) or to an array-like type of three channels in 0..255.
+ * \tparam VertexScalarMap a `WritablePropertyMap` from vertices to a floating-point type
+ * \param tm the mesh (any `VertexListGraph`)
+ * \param colors the input colours
+ * \param lightness the output map, values in [0, 100]
  */
 template <class TriangleMesh, class VertexColorMap, class VertexScalarMap>
 void compute_lightness(const TriangleMesh& tm, VertexColorMap colors, VertexScalarMap lightness)
@@ -182,6 +197,11 @@ void compute_lightness(const TriangleMesh& tm, VertexColorMap colors, VertexScal
  * \ingroup PkgFeatureLinesMeasures
  * \brief copies a user scalar field into a measure map, checking that every value is finite:
  * the pass-through for measures computed elsewhere (a PLY vertex property, a simulation result, ...).
+ * \tparam VertexScalarMapIn a `ReadablePropertyMap` from vertices to a number type (`CGAL::to_double()` applies)
+ * \tparam VertexScalarMapOut a `WritablePropertyMap` from vertices to a floating-point type
+ * \param tm the mesh (any `VertexListGraph`)
+ * \param values the user field
+ * \param measure the output map
  * \throws std::invalid_argument on a NaN or infinite value.
  */
 template <class TriangleMesh, class VertexScalarMapIn, class VertexScalarMapOut>

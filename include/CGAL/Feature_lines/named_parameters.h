@@ -52,17 +52,19 @@ enum extend_t { extend_tag };
  * A sequence of named parameters. It derives from `CGAL::Named_function_parameters`, so
  * every CGAL function accepts it, and its chaining members accept both CGAL's names
  * (`vertex_point_map`, `geom_traits`, `number_of_iterations`, ...) and the names of this
- * package (`alpha`, `beta`, ...), in any order.
+ * package (`alpha`, `beta`, ...), in any order. The names are listed in \ref PkgFeatureLinesNamedParameters.
  */
 template <typename T, typename Tag, typename Base = CGAL::internal_np::No_property>
 struct Named_function_parameters : CGAL::Named_function_parameters<T, Tag, Base>
 {
+  /// \cond SKIP_IN_MANUAL
   typedef CGAL::Named_function_parameters<T, Tag, Base> cgal_base;
   typedef Named_function_parameters self;
 
   Named_function_parameters() {}
   Named_function_parameters(const T& v) : cgal_base(v) {}
   Named_function_parameters(const T& v, const Base& b) : cgal_base(v, b) {}
+  /// \endcond
 
 #define CGAL_FL_MEMBER(NS, X, Z)                                               \
   template <typename K>                                                        \

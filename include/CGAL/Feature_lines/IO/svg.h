@@ -370,6 +370,7 @@ inline std::string escape_xml(const std::string& text)
  * times the diagonal of `box`, which leaves the whole box in a field of view of about 32 degrees.
  * \param box the bounding box to look at
  * \param up the direction that is up in the image (not zero)
+ * \returns the position of the camera
  */
 inline std::array<double, 3> automatic_svg_camera(const Bbox_3& box, const std::array<double, 3>& up = {{0., 0., 1.}})
 {
@@ -485,7 +486,12 @@ bool write_svg(std::ostream& os, const TriangleMesh& tm, const PolylineRange& po
 /*!
  * \ingroup PkgFeatureLinesIO
  * \brief writes an SVG line drawing of `polylines` on `tm` to the file `filename`; see the stream overload.
+ * \param filename the SVG file to write
+ * \param tm the mesh the polylines lie on
+ * \param polylines the lines to draw
+ * \param options the camera, the image size and the style
  * \returns `true` on success, `false` if the file cannot be written
+ * \throws std::invalid_argument as the stream overload
  */
 template <class TriangleMesh, class PolylineRange>
 bool write_svg(const std::string& filename, const TriangleMesh& tm, const PolylineRange& polylines,
