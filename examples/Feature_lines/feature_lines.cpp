@@ -135,6 +135,26 @@ Options parse(int argc, char** argv)
 // found by the fuzzer): the file is checked with the generic soup reader first.
 bool ply_indices_in_range(const std::string& path)
 {
+  // Its header parser also adds a property to the last element unchecked (a "property" line
+  // before any "element" line is undefined behaviour) and reads a negative element count as a
+  // huge one (the readers then loop for ever): both found by the fuzzer too.
+  std::ifstream header(path, std::ios::binary | std::ios::ate);
+  const auto file_size = static_cast<unsigned long long>(header.tellg());
+  header.seekg(0);
+  bool element = false;
+  for(std::string line, keyword; std::getline(header, line) && keyword != "end_header";) {
+    std::istringstream words(line);
+    words >> keyword;
+    if(keyword == "element") {
+      std::string name, count;
+      words >> name >> count;
+      if(count.empty() || count.size() > 18 || count.find_first_not_of("0123456789") != std::string::npos ||
+         std::stoull(count) > file_size)
+        return false;
+      element = true;
+    }
+    if(keyword == "property" && !element) return false;
+  }
   std::vector<K::Point_3> points;
   std::vector<std::vector<std::size_t> > polygons;
   std::ifstream is(path, std::ios::binary);
@@ -234,15 +254,18 @@ public:
   }
   ~Svg_output() { if(!m_path.empty() && !m_done) std::remove(m_tmp.c_str()); }
   void write(const Mesh& mesh, const std::vector<std::vector<K::Point_3> >& lines, const K::Point_3& camera,
-             const K::Point_3& up, FL::IO::Svg_mesh_style style)
+             const K::Point_3& up, FL::IO::Svg_mesh_style style, const std::string& input)
   {
     if(m_path.empty()) return;
     FL::IO::Svg_options options;
     options.camera = {{camera.x(), camera.y(), camera.z()}};
     options.up = {{up.x(), up.y(), up.z()}};
     options.mesh_style = style;
-    options.title = "feature lines of " + m_path;
-    const bool ok = FL::IO::write_svg(m_os, mesh, lines, options);
+    options.title = "feature lines of " + input.substr(input.find_last_of("/\\") + 1);
+    // A mesh with vertex colours (PLY, COFF) is drawn in its colours.
+    const auto colours = mesh.property_map<Vertex, CGAL::IO::Color>("v:color");
+    const bool ok = colours.second ? FL::IO::write_svg(m_os, mesh, lines, options, colours.first)
+                                   : FL::IO::write_svg(m_os, mesh, lines, options);
     m_os.close();
     if(!ok || !m_os || std::rename(m_tmp.c_str(), m_path.c_str()) != 0) throw std::runtime_error("cannot write '" + m_path + "'");
     m_done = true;
@@ -291,7 +314,7 @@ int main(int argc, char** argv)
     if(!quiet) std::cerr << "\n";
     write_lines(lines, o.output);
     if(!o.canyon_out.empty()) write_canyon_mesh(mesh, z, o.canyon_out);
-    svg.write(mesh, lines, camera, o.up, o.svg_style);
+    svg.write(mesh, lines, camera, o.up, o.svg_style, o.input);
     double length = 0.;
     for(const auto& l : lines)
       for(std::size_t i = 1; i < l.size(); ++i) length += std::sqrt(CGAL::squared_distance(l[i - 1], l[i]));

@@ -423,3 +423,22 @@ TEST(WriteSvg, BadCameraAndOptionsThrowAndAFailedFileReturnsFalse)
   EXPECT_FALSE(FLIO::write_svg(temp_file("no_such_dir/out.svg"), cube, cube_edges()));
   EXPECT_TRUE(FLIO::write_svg(temp_file("cube.svg"), cube, cube_edges())); // the automatic camera
 }
+
+TEST(WriteSvg, ShadingTakesTheVertexColours)
+{
+  Mesh cube = unit_cube();
+  auto colours = cube.add_property_map<Mesh::Vertex_index, CGAL::IO::Color>("v:color", CGAL::IO::Color(200, 40, 40)).first;
+  FLIO::Svg_options options;
+  options.camera = {{4., 4.5, 5.}};
+  std::ostringstream os;
+  ASSERT_TRUE(FLIO::write_svg(os, cube, cube_edges(), options, colours));
+  const std::string svg = os.str(), tag = "<path fill=\"#";
+  const std::size_t mesh = svg.find("<g id=\"mesh\""), end = svg.find("</g>", mesh);
+  std::size_t fills = 0;
+  for(std::size_t at = svg.find(tag, mesh); at != std::string::npos && at < end; at = svg.find(tag, at + 1), ++fills) {
+    const int r = std::stoi(svg.substr(at + tag.size(), 2), nullptr, 16), g = std::stoi(svg.substr(at + tag.size() + 2, 2), nullptr, 16);
+    EXPECT_GT(r, 2 * g) << svg.substr(at, 30); // red, shaded: never grey
+  }
+  EXPECT_GE(fills, 1u);
+  EXPECT_EQ(drawn_lines(svg).size(), 9u); // the colours change nothing else
+}

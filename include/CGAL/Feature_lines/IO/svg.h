@@ -23,6 +23,9 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <map>
+#include <sstream>
+#include <type_traits>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -38,7 +41,7 @@ namespace IO {
  */
 enum class Svg_mesh_style
 {
-  SHADED,  ///< visible triangles filled in light grey with a Lambert shade (lit from the camera), and the outline
+  SHADED,  ///< visible triangles filled in light grey (or the vertex colours) with a Lambert shade lit from the camera, and the outline
   OUTLINE, ///< only the visible silhouette and border edges of the mesh, in grey
   NONE     ///< the feature lines alone
 };
@@ -204,23 +207,37 @@ std::vector<std::vector<Vec> > visible_runs(const std::vector<Vec>& polyline, co
   return runs;
 }
 
-inline void write_grey_path_start(std::ostream& os, int level, int levels)
+inline void write_fill_path_start(std::ostream& os, unsigned rgb)
 {
-  const int grey = 150 + (95 * level) / (levels - 1); // light greys only: the lines stay readable
   char colour[16];
-  std::snprintf(colour, sizeof colour, "#%02x%02x%02x", grey, grey, grey);
+  std::snprintf(colour, sizeof colour, "#%06x", rgb & 0xffffffu);
   // The stroke of the fill colour closes the hairline seams that anti-aliasing leaves between polygons.
   os << "<path fill=\"" << colour << "\" stroke=\"" << colour << "\" d=\"";
 }
 
-// Light shading of the visible faces, quantized to a few grey levels. The faces whose centroid and corners
-// are all visible cannot overlap each other in the image, so the faces of one level are merged into
-// regions and written as their boundary loops (this keeps the file small). The partly hidden faces, near
+// The fill of a face: its base colour (light grey, or the mean vertex colour quantized to 8 levels per
+// channel so that faces merge) times a light Lambert factor of one of `levels` shade levels.
+inline unsigned shaded_fill(const std::array<double, 3>& base, int level, int levels)
+{
+  const double light = (150. + (95. * level) / (levels - 1)) / 255.; // light only: the lines stay readable
+  unsigned rgb = 0;
+  for(int c = 0; c < 3; ++c) {
+    const double quantized = (std::floor(std::clamp(base[c], 0., 255.) / 32.) + 0.5) * 32.;
+    rgb = (rgb << 8) | unsigned(std::lround((std::min)(255., quantized * light)));
+  }
+  return rgb;
+}
+
+struct No_vertex_colours {};
+
+// Light shading of the visible faces, quantized to a few shade levels and colours. The faces whose centroid
+// and corners are all visible cannot overlap each other in the image, so the faces of one fill are merged
+// into regions and written as their boundary loops (this keeps the file small). The partly hidden faces, near
 // silhouettes, are painted first, back to front, each on its own, and the fully visible regions cover
 // their hidden parts.
-template <class TriangleMesh, class VPM, class Occlusion>
+template <class TriangleMesh, class VPM, class Occlusion, class VertexColorMap>
 void write_shading(std::ostream& os, const TriangleMesh& tm, VPM vpm, const Svg_camera& camera, const Svg_frame& frame,
-                   const Occlusion& occlusion)
+                   const Occlusion& occlusion, VertexColorMap colours)
 {
   typedef boost::graph_traits<TriangleMesh> GT;
   const auto vim = get_initialized_vertex_index_map(tm);
@@ -253,8 +270,21 @@ void write_shading(std::ostream& os, const TriangleMesh& tm, VPM vpm, const Svg_
   };
 
   const int levels = 6;
-  std::vector<int> region_level(num_faces(tm), -1); // -1: not in a merged region
-  struct Partial { double depth; int level; std::array<std::array<double, 2>, 3> corners; };
+  auto base_colour = [&](const std::array<typename GT::vertex_descriptor, 3>& v) -> std::array<double, 3> {
+    if constexpr(std::is_same<VertexColorMap, No_vertex_colours>::value) {
+      return {{255., 255., 255.}};
+    } else {
+      std::array<double, 3> mean = {{0., 0., 0.}};
+      for(int k = 0; k < 3; ++k) {
+        const auto c = get(colours, v[k]);
+        mean[0] += c.r() / 3.; mean[1] += c.g() / 3.; mean[2] += c.b() / 3.;
+      }
+      return mean;
+    }
+  };
+  const long long none = -1;
+  std::vector<long long> region_fill(num_faces(tm), none); // none: not in a merged region
+  struct Partial { double depth; unsigned fill; std::array<std::array<double, 2>, 3> corners; };
   std::vector<Partial> partial;
   for(auto f : faces(tm)) {
     const auto h = halfedge(f, tm);
@@ -264,47 +294,48 @@ void write_shading(std::ostream& os, const TriangleMesh& tm, VPM vpm, const Svg_
     const Vec centroid = {{(p[0][0] + p[1][0] + p[2][0]) / 3, (p[0][1] + p[1][1] + p[2][1]) / 3, (p[0][2] + p[1][2] + p[2][2]) / 3}};
     if(norm(area[get(fim, f)]) == 0. || !occlusion.visible(centroid)) continue; // hidden faces need no painting
     const double cosine = (corner_shade(f, h) + corner_shade(f, next(h, tm)) + corner_shade(f, prev(h, tm))) / 3;
-    const int level = (std::min)(levels - 1, int(cosine * levels));
+    const unsigned fill = shaded_fill(base_colour(v), (std::min)(levels - 1, int(cosine * levels)), levels);
     if(vertex_visible[get(vim, v[0])] && vertex_visible[get(vim, v[1])] && vertex_visible[get(vim, v[2])])
-      region_level[get(fim, f)] = level;
+      region_fill[get(fim, f)] = fill;
     else
-      partial.push_back(Partial{camera.depth(centroid), level, {{pixel(v[0]), pixel(v[1]), pixel(v[2])}}});
+      partial.push_back(Partial{camera.depth(centroid), fill, {{pixel(v[0]), pixel(v[1]), pixel(v[2])}}});
   }
   std::sort(partial.begin(), partial.end(), [](const Partial& a, const Partial& b) { return a.depth > b.depth; });
 
   os << "<g id=\"mesh\" stroke-width=\"0.6\" stroke-linejoin=\"round\" fill-rule=\"evenodd\">\n";
   for(std::size_t i = 0; i < partial.size();) {
-    const int level = partial[i].level;
-    write_grey_path_start(os, level, levels);
-    for(; i < partial.size() && partial[i].level == level; ++i) {
+    const unsigned fill = partial[i].fill;
+    write_fill_path_start(os, fill);
+    for(; i < partial.size() && partial[i].fill == fill; ++i) {
       for(int k = 0; k < 3; ++k) os << (k == 0 ? "M" : "L"), write_pixel(os, partial[i].corners[k]);
       os << "Z";
     }
     os << "\"/>\n";
   }
-  // The boundary loops of each level's region: halfedges of a region face whose opposite face is not in it.
-  auto level_of = [&](typename GT::halfedge_descriptor h) {
-    return is_border(h, tm) ? -1 : region_level[get(fim, face(h, tm))];
-  };
+  // The boundary loops of the regions, one pass: a halfedge of a region face whose opposite face is not in
+  // the same region starts a loop, written into the path of the region's fill.
+  auto fill_of = [&](typename GT::halfedge_descriptor h) { return is_border(h, tm) ? none : region_fill[get(fim, face(h, tm))]; };
   std::vector<char> traced(num_halfedges(tm), 0);
-  for(int level = 0; level < levels; ++level) {
-    bool started = false;
-    for(auto start : halfedges(tm)) {
-      if(level_of(start) != level || level_of(opposite(start, tm)) == level || traced[get(him, start)]) continue;
-      if(!started) write_grey_path_start(os, level, levels), started = true;
-      auto h = start;
-      os << "M";
-      std::size_t steps = 0;
-      do {
-        traced[get(him, h)] = 1;
-        if(h != start) os << "L";
-        write_pixel(os, pixel(source(h, tm)));
-        h = next(h, tm); // turn around target(h) to the next boundary halfedge of the region
-        while(level_of(opposite(h, tm)) == level) h = next(opposite(h, tm), tm);
-      } while(h != start && ++steps < traced.size());
-      os << "Z";
-    }
-    if(started) os << "\"/>\n";
+  std::map<long long, std::ostringstream> loops;
+  for(auto start : halfedges(tm)) {
+    const long long fill = fill_of(start);
+    if(fill == none || fill_of(opposite(start, tm)) == fill || traced[get(him, start)]) continue;
+    std::ostringstream& out = loops[fill];
+    auto h = start;
+    out << "M";
+    std::size_t steps = 0;
+    do {
+      traced[get(him, h)] = 1;
+      if(h != start) out << "L";
+      write_pixel(out, pixel(source(h, tm)));
+      h = next(h, tm); // turn around target(h) to the next boundary halfedge of the region
+      while(fill_of(opposite(h, tm)) == fill) h = next(opposite(h, tm), tm);
+    } while(h != start && ++steps < traced.size());
+    out << "Z";
+  }
+  for(const auto& loop : loops) {
+    write_fill_path_start(os, unsigned(loop.first));
+    os << loop.second.str() << "\"/>\n";
   }
   os << "</g>\n";
 }
@@ -402,18 +433,23 @@ inline std::array<double, 3> automatic_svg_camera(const Bbox_3& box, const std::
  *
  * \tparam TriangleMesh a model of `FaceListGraph` whose faces are triangles
  * \tparam PolylineRange a range of ranges of points with `x()`, `y()`, `z()` (e.g. the output of `detect_feature_lines()`)
+ * \tparam VertexColorMap a `ReadablePropertyMap` from vertices to `CGAL::IO::Color` (e.g. the `"v:color"` map that
+ *         `read_PLY()` fills in a `Surface_mesh`); by default the mesh is shaded in grey
  *
  * \param os the output stream
  * \param tm the mesh the polylines lie on; it is the occluder and the background
  * \param polylines the lines to draw
  * \param options the camera, the image size and the style (see `Svg_options`)
+ * \param vertex_colours the colours of the shaded mesh (each face takes the mean of its vertices, lightened and
+ *        quantized to 8 levels per channel)
  *
  * \returns `true` on success, `false` if writing to `os` failed
  * \throws std::invalid_argument if `tm` has no faces, if an option is not finite or not positive, or if a vertex of
  * `tm` is not in front of the camera (the camera must be outside the mesh, looking at it)
  */
-template <class TriangleMesh, class PolylineRange>
-bool write_svg(std::ostream& os, const TriangleMesh& tm, const PolylineRange& polylines, const Svg_options& options = Svg_options())
+template <class TriangleMesh, class PolylineRange, class VertexColorMap = internal::No_vertex_colours>
+bool write_svg(std::ostream& os, const TriangleMesh& tm, const PolylineRange& polylines, const Svg_options& options = Svg_options(),
+               VertexColorMap vertex_colours = VertexColorMap())
 {
   using namespace internal;
   typedef typename boost::property_map<TriangleMesh, CGAL::vertex_point_t>::const_type VPM;
@@ -464,7 +500,7 @@ bool write_svg(std::ostream& os, const TriangleMesh& tm, const PolylineRange& po
 
   Svg_mesh_style style = options.mesh_style;
   if(style == Svg_mesh_style::SHADED && num_faces(tm) > options.max_shaded_faces) style = Svg_mesh_style::OUTLINE;
-  if(style == Svg_mesh_style::SHADED) write_shading(os, tm, vpm, camera, frame, occlusion);
+  if(style == Svg_mesh_style::SHADED) write_shading(os, tm, vpm, camera, frame, occlusion, vertex_colours);
   if(style != Svg_mesh_style::NONE) {
     os << "<g id=\"outline\" fill=\"none\" stroke=\"#9a9a9a\" stroke-width=\"0.8\" stroke-linecap=\"round\">\n";
     write_lines(os, outline_edges(tm, vpm, camera), camera, frame, occlusion, spacing, false);
@@ -490,15 +526,16 @@ bool write_svg(std::ostream& os, const TriangleMesh& tm, const PolylineRange& po
  * \param tm the mesh the polylines lie on
  * \param polylines the lines to draw
  * \param options the camera, the image size and the style
+ * \param vertex_colours the colours of the shaded mesh, as in the stream overload
  * \returns `true` on success, `false` if the file cannot be written
  * \throws std::invalid_argument as the stream overload
  */
-template <class TriangleMesh, class PolylineRange>
+template <class TriangleMesh, class PolylineRange, class VertexColorMap = internal::No_vertex_colours>
 bool write_svg(const std::string& filename, const TriangleMesh& tm, const PolylineRange& polylines,
-               const Svg_options& options = Svg_options())
+               const Svg_options& options = Svg_options(), VertexColorMap vertex_colours = VertexColorMap())
 {
   std::ofstream os(filename);
-  return os && write_svg(os, tm, polylines, options);
+  return os && write_svg(os, tm, polylines, options, vertex_colours);
 }
 
 } // namespace IO
