@@ -6,10 +6,14 @@ cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 cmake -S . -B build-bench -DCMAKE_BUILD_TYPE=Release -DFEATURE_LINES_BUILD_BENCHMARKS=ON \
   -DFEATURE_LINES_DATA_DIR="$PWD/data" >/dev/null
-cmake --build build-bench -j2 --target quality_benchmark performance_benchmark baseline_table
+cmake --build build-bench -j2 --target quality_benchmark performance_benchmark baseline_table \
+  ridges_timing
 B=build-bench/benchmark/Feature_lines
 M=data/meshes
 echo "== quality: CGAL meshes"; $B/quality_benchmark $M/fandisk.off $M/anchor.off $M/joint.off
 echo "== quality: generated meshes with analytic creases"; $B/quality_benchmark
 echo "== speed"; $B/performance_benchmark $M/fandisk.off $M/armadillo.off
 if [ "${1:-}" != "--quick" ]; then $B/performance_benchmark --loop 2 $M/bunny00.off; fi
+echo "== speed: CGAL Ridges_3 (jet fitting + crest lines), up to ~200K vertices"
+$B/ridges_timing $M/fandisk.off $M/bunny00.off $M/armadillo.off
+$B/ridges_timing --loop 1 $M/bunny00.off

@@ -1,11 +1,13 @@
 // Quality benchmark (issue 5): our detector against crease ground truth, beside the best
-// single angle of CGAL's detect_sharp_edges, on clean and noisy meshes.
+// single angle of CGAL's detect_sharp_edges and the best strength threshold of CGAL's Ridges_3
+// crest lines (ridges_baseline.h), on clean and noisy meshes.
 //
 // Usage: quality_benchmark [key=value ...] [MESH ...]
 //   keys: beta, alpha, iterations, roi, saliency, unit, scale, gap, spur, snap (0/1), paper (0/1 symmetric)
 //   Without a mesh: the generated irregular cube and capped cylinder.
 #include "../../test/Feature_lines/cad_meshes.h"
 #include "../../test/Feature_lines/quality_metrics.h"
+#include "ridges_baseline.h"
 
 #include <CGAL/Feature_lines/detect_feature_lines.h>
 
@@ -26,6 +28,8 @@ namespace {
 
 const double sigmas[] = {0., 0.1, 0.2, 0.4};
 const double angles[] = {20., 30., 45., 60.};
+// Ridges_3 lines kept: strength >= fraction x the strongest line of the mesh (ridges_baseline.h).
+const double strength_fractions[] = {0., 0.05, 0.1, 0.2};
 std::map<std::string, double> knobs;
 
 double knob(const std::string& key, double fallback) { return knobs.count(key) ? knobs[key] : fallback; }
@@ -55,8 +59,30 @@ quality::Polylines ours(const Mesh& m)
   return lines;
 }
 
-struct Totals { double ours = 0, baseline = 0; int n = 0; };
+struct Totals { double ours = 0, baseline = 0, ridges = 0; int n = 0; };
 std::map<double, Totals> totals;
+
+// The Ridges_3 row of a case: crest lines once, scored at every strength fraction, best printed.
+double ridges_row(const Mesh& noisy, const quality::Polylines& t, const quality::Protocol& pr, std::size_t n_truth)
+{
+  const ridges_baseline::Result r = ridges_baseline::crest_ridges(noisy);
+  quality::Scores best, best_fine;
+  double best_fraction = 0.;
+  for(double fraction : strength_fractions) {
+    const quality::Polylines pred = ridges_baseline::strong_ridges(r, fraction);
+    const quality::Scores s = quality::score(pred, t, pr.tau(), pr.step());
+    if(s.f1 > best.f1 || fraction == strength_fractions[0]) {
+      best = s;
+      best_fine = quality::score(pred, t, pr.tau_fine(), pr.step());
+      best_fraction = fraction;
+    }
+  }
+  std::printf("  CGAL Ridges_3 (crest, strength >= %.2f max) | %5.3f %5.3f %5.3f | %5.3f | %4zu/%-3zu %5.2f | "
+              "failed vertices %zu | %6.2fs\n",
+              best_fraction, best.precision, best.recall, best.f1, best_fine.f1, best.predicted_polylines, n_truth,
+              best.fragmentation, r.failed_vertices, r.seconds_fitting + r.seconds_ridges);
+  return best.f1;
+}
 
 void run_mesh(const std::string& name, const Mesh& clean)
 {
@@ -79,8 +105,9 @@ void run_mesh(const std::string& name, const Mesh& clean)
     std::printf("%-16s %6zu %5.2f | %5.3f %5.3f %5.3f | %5.3f | %4zu/%-3zu %5.2f | sharp %2.0f: %5.3f | %6.2fs\n", name.c_str(),
                 std::size_t(num_vertices(clean)), sigma, s.precision, s.recall, s.f1, fine.f1, s.predicted_polylines,
                 truth.chains.size(), s.fragmentation, best_angle, best, secs);
+    const double ridges = ridges_row(noisy, t, pr, truth.chains.size());
     auto& tt = totals[sigma];
-    tt.ours += s.f1; tt.baseline += best; tt.n++;
+    tt.ours += s.f1; tt.baseline += best; tt.ridges += ridges; tt.n++;
   }
 }
 
@@ -116,7 +143,7 @@ int main(int argc, char** argv)
     run_mesh(base_name(path), m);
   }
   for(const auto& [sigma, t] : totals)
-    std::printf("mean F1 at noise %.2f: ours %.3f, best single-angle detect_sharp_edges %.3f\n", sigma, t.ours / t.n,
-                t.baseline / t.n);
+    std::printf("mean F1 at noise %.2f: ours %.3f, best single-angle detect_sharp_edges %.3f, best single-threshold "
+                "Ridges_3 %.3f\n", sigma, t.ours / t.n, t.baseline / t.n, t.ridges / t.n);
   return 0;
 }
