@@ -12,6 +12,10 @@
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 
+#ifdef CGAL_LINKED_WITH_TBB
+#include <tbb/task_arena.h>
+#endif
+
 #include <sys/resource.h>
 
 #include <chrono>
@@ -56,6 +60,7 @@ void run(const std::string& name, const Mesh& m)
   const int iterations = 20;
   for(int i = 0; i < iterations; ++i) at.step();
   const double t_iteration = since(t) / iterations;
+  const FL::internal::Step_timings split = at.timings();
   t = Clock::now();
   const std::vector<double> z(at.canyon().data(), at.canyon().data() + at.canyon().size());
   const auto lines = FL::internal::extract_valley_polylines(g, z, FL::internal::Valley_options());
@@ -68,15 +73,28 @@ void run(const std::string& name, const Mesh& m)
   FL::detect_feature_lines(m, std::back_inserter(out));
   const double t_total = since(t);
 
+  // The same on one thread: the time ratio, and whether the lines are the same.
+  std::vector<std::vector<K::Point_3> > out_1;
+  t = Clock::now();
+#ifdef CGAL_LINKED_WITH_TBB
+  tbb::task_arena(1).execute([&] { FL::detect_feature_lines(m, std::back_inserter(out_1)); });
+#else
+  FL::detect_feature_lines(m, std::back_inserter(out_1));
+#endif
+  const double t_total_1 = since(t);
+  const bool same = out == out_1;
+
   t = Clock::now();
   auto sharp = get(CGAL::dynamic_edge_property_t<bool>(), m);
   CGAL::Polygon_mesh_processing::detect_sharp_edges(m, 60., sharp);
   const double t_sharp = since(t);
 
-  std::printf("%-22s %8zu %8zu | %6.3f %6.3f %6.3f | %7.3f | %6.3f | %7.2f | %6zu | %7.0f | %6.3f (%5.2fx)\n", name.c_str(),
-              std::size_t(m.number_of_vertices()), std::size_t(m.number_of_faces()), t_geometry, t_measure, t_setup,
-              t_iteration, t_lines, t_total, out.size(), rss_stages - rss0 > 0 ? rss_stages - rss0 : 0., t_sharp,
-              t_sharp / t_total);
+  auto per_it = [&](double s) { return s / iterations; };
+  std::printf("%-22s %8zu %8zu | %6.3f %6.3f %6.3f | %7.3f (%5.3f %5.3f %5.3f %5.3f) | %6.3f | %7.2f | %7.2f %s | %6zu | %7.0f | %6.3f\n",
+              name.c_str(), std::size_t(m.number_of_vertices()), std::size_t(m.number_of_faces()), t_geometry, t_measure,
+              t_setup, t_iteration, per_it(split.u_assembly), per_it(split.u_solve), per_it(split.z_assembly),
+              per_it(split.z_solve), t_lines, t_total, t_total_1, same ? "same" : "DIFFERENT", out.size(),
+              rss_stages - rss0 > 0 ? rss_stages - rss0 : 0., t_sharp);
   std::fflush(stdout);
 }
 
@@ -91,8 +109,9 @@ int main(int argc, char** argv)
     if(a == "--loop" && i + 1 < argc) loops = std::stoi(argv[++i]);
     else paths.push_back(a);
   }
-  std::printf("%-22s %8s %8s | %6s %6s %6s | %7s | %6s | %7s | %6s | %7s | %s\n", "mesh", "|V|", "|F|", "geom", "u0",
-              "setup", "per-it", "lines", "total", "#lines", "MB", "detect_sharp_edges s (ratio to total)");
+  std::printf("%-22s %8s %8s | %6s %6s %6s | %7s (%5s %5s %5s %5s) | %6s | %7s | %7s %-4s | %6s | %7s | %s\n", "mesh",
+              "|V|", "|F|", "geom", "u0", "setup", "per-it", "u-asm", "u-sol", "z-asm", "z-sol", "lines", "total",
+              "1 thr", "", "#lines", "MB", "detect_sharp_edges s");
   for(const std::string& path : paths) {
     Mesh m;
     if(!CGAL::IO::read_polygon_mesh(path, m) || !CGAL::is_triangle_mesh(m)) {

@@ -9,6 +9,10 @@
 
 #include <gtest/gtest.h>
 
+#ifdef CGAL_LINKED_WITH_TBB
+#include <tbb/task_arena.h>
+#endif
+
 #include <memory>
 #include <random>
 
@@ -108,10 +112,12 @@ TEST(Canyon, DefaultIterativeSolversReachTheDirectSolution)
   FL::Canyon_function_stepper<Mesh> iterative(m, u0, np);
   FL::Canyon_function_stepper<Mesh, Direct_solver, Direct_solver> direct(m, u0, np);
   for(int i = 0; i < 10; ++i) { iterative.step(); direct.step(); }
-  // relative residual 1e-8 per solve (Adaptive_sparse_solver's default tolerance)
-  EXPECT_LT((iterative.solver().canyon() - direct.solver().canyon()).cwiseAbs().maxCoeff(), 1e-6);
+  // A relative residual of `tolerance` per solve; both systems are well conditioned (small Δt), so
+  // after 10 iterations the error stays within 100 tolerances.
+  const double tolerance = FL::Adaptive_sparse_solver().tolerance();
+  EXPECT_LT((iterative.solver().canyon() - direct.solver().canyon()).cwiseAbs().maxCoeff(), 100 * tolerance);
   const double u_max = direct.solver().smoothed().cwiseAbs().maxCoeff();
-  EXPECT_LT((iterative.solver().smoothed() - direct.solver().smoothed()).cwiseAbs().maxCoeff(), 1e-6 * u_max);
+  EXPECT_LT((iterative.solver().smoothed() - direct.solver().smoothed()).cwiseAbs().maxCoeff(), 100 * tolerance * u_max);
 }
 
 TEST(Canyon, AdaptiveSolverFallsBackToAFactorizationWhenKrylovStalls)
@@ -121,9 +127,11 @@ TEST(Canyon, AdaptiveSolverFallsBackToAFactorizationWhenKrylovStalls)
   FL::Adaptive_sparse_solver stalling;
   stalling.set_max_krylov_iterations(1); // forces the switch at the first solve
   stalling.set_tolerance(1e-14);
+  FL::Adaptive_sparse_solver precise; // z to 1e-12, so that the comparison measures the u fallback
+  precise.set_tolerance(1e-12);
   auto np = FL::parameters::measure_scale(14.).beta(50.);
   FL::Canyon_function_stepper<Mesh, FL::Adaptive_sparse_solver, FL::Adaptive_sparse_solver> adaptive(
-      m, u0, np.smoothing_solver(stalling).canyon_solver(FL::Adaptive_sparse_solver()));
+      m, u0, np.smoothing_solver(stalling).canyon_solver(precise));
   FL::Canyon_function_stepper<Mesh, Direct_solver, Direct_solver> direct(m, u0, np);
   for(int i = 0; i < 5; ++i) { adaptive.step(); direct.step(); }
   EXPECT_TRUE(stalling.uses_factorization());
@@ -132,6 +140,75 @@ TEST(Canyon, AdaptiveSolverFallsBackToAFactorizationWhenKrylovStalls)
   EXPECT_LT((adaptive.solver().smoothed() - direct.solver().smoothed()).cwiseAbs().maxCoeff(), 1e-8 * u_max);
   EXPECT_LT((adaptive.solver().canyon() - direct.solver().canyon()).cwiseAbs().maxCoeff(), 1e-6);
 }
+
+// A sparse n x n matrix with the 1-ring-like pattern of a path graph plus random long links,
+// diagonally dominant; symmetric if asked.
+Eigen::SparseMatrix<double> random_system(int n, bool symmetric, unsigned seed)
+{
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> off(-1., 0.);
+  std::uniform_int_distribution<int> pick(0, n - 1);
+  std::vector<Eigen::Triplet<double> > t;
+  std::vector<double> row_sum(std::size_t(n), 0.);
+  auto link = [&](int i, int j) {
+    const double a = off(rng), b = symmetric ? a : off(rng);
+    t.emplace_back(i, j, a);
+    t.emplace_back(j, i, b);
+    row_sum[std::size_t(i)] -= a;
+    row_sum[std::size_t(j)] -= b;
+  };
+  for(int i = 0; i + 1 < n; ++i) link(i, i + 1);
+  for(int k = 0; k < n; ++k) {
+    const int i = pick(rng), j = pick(rng);
+    if(i != j) link(i, j);
+  }
+  for(int i = 0; i < n; ++i) t.emplace_back(i, i, 1.1 * row_sum[std::size_t(i)] + 0.1);
+  Eigen::SparseMatrix<double> a(n, n);
+  a.setFromTriplets(t.begin(), t.end());
+  return a;
+}
+
+TEST(Canyon, BlockKrylovSolvesEveryColumnToTheTolerance)
+{
+  for(bool symmetric : {true, false}) {
+    const int n = 5000; // several parallel blocks
+    const Eigen::SparseMatrix<double> a = random_system(n, symmetric, 7);
+    Eigen::MatrixXd b = Eigen::MatrixXd::Random(n, 3), x = Eigen::MatrixXd::Random(n, 3);
+    b.col(1).setZero(); // solution 0, whatever the guess
+    FL::internal::Csr_matrix csr;
+    csr.assign(a);
+    FL::internal::Block_krylov krylov;
+    const bool ok = symmetric ? krylov.conjugate_gradient(csr, b, x, 1e-10, 500) : krylov.bicgstab(csr, b, x, 1e-10, 500);
+    ASSERT_TRUE(ok) << (symmetric ? "CG" : "BiCGSTAB");
+    for(int c = 0; c < 3; ++c) {
+      const double r = (b.col(c) - a * x.col(c)).norm();
+      EXPECT_LE(r, 1e-10 * b.col(c).norm() + 1e-300) << "column " << c << (symmetric ? " CG" : " BiCGSTAB");
+    }
+    EXPECT_EQ(x.col(1).cwiseAbs().maxCoeff(), 0.);
+    // Too few iterations: reported, not returned as converged.
+    Eigen::MatrixXd y = Eigen::MatrixXd::Zero(n, 3);
+    EXPECT_FALSE(symmetric ? krylov.conjugate_gradient(csr, b, y, 1e-14, 1) : krylov.bicgstab(csr, b, y, 1e-14, 1));
+  }
+}
+
+#ifdef CGAL_LINKED_WITH_TBB
+TEST(Canyon, SameResultWithOneAndSeveralThreads)
+{
+  Mesh m = test_meshes::to_mesh<Mesh>(test_meshes::icosphere(5)); // ~10K vertices: several blocks
+  auto u0 = step_measure(m);
+  auto run = [&](int threads) {
+    Eigen::VectorXd z;
+    tbb::task_arena(threads).execute([&] {
+      FL::Canyon_function_stepper<Mesh> stepper(m, u0, FL::parameters::measure_scale(14.));
+      for(int i = 0; i < 5; ++i) stepper.step();
+      z = stepper.solver().canyon();
+    });
+    return z;
+  };
+  const Eigen::VectorXd one = run(1), two = run(2);
+  EXPECT_EQ((one - two).cwiseAbs().maxCoeff(), 0.); // bit for bit
+}
+#endif
 
 TEST(Canyon, ScaledZMatrixIsSymmetricAndDiagonallyDominant_SymmetricUMatrixIsSPD)
 {

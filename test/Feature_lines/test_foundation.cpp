@@ -10,6 +10,7 @@
 #include <CGAL/Polygon_mesh_processing/measure.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
 
+#include <algorithm>
 #include <gtest/gtest.h>
 
 #include "test_meshes.h"
@@ -255,9 +256,10 @@ TEST(Normalization, NormalizedQuantitiesDoNotDependOnScale)
   for(auto v : b.vertices()) b.point(v) = K::Point_3(1e4 * a.point(v).x() + 7, 1e4 * a.point(v).y(), 1e4 * a.point(v).z());
   const Geometry ga(a, get(CGAL::vertex_point, a), 0.07), gb(b, get(CGAL::vertex_point, b), 0.07);
   const auto ha = ga.mean_curvature(), hb = gb.mean_curvature();
-  for(std::size_t i = 0; i < ha.size(); ++i) {
-    EXPECT_NEAR(ha[i], hb[i], 1e-9 * std::abs(ha[i]));
-    EXPECT_NEAR(ga.mixed_area[i], gb.mixed_area[i], 1e-9 * ga.mixed_area[i]);
+  for(auto v : a.vertices()) { // b has a's vertex handles; each geometry numbers them its own way
+    const std::size_t i = ga.index(v), j = gb.index(v);
+    EXPECT_NEAR(ha[i], hb[j], 1e-9 * std::abs(ha[i]));
+    EXPECT_NEAR(ga.mixed_area[i], gb.mixed_area[j], 1e-9 * ga.mixed_area[i]);
   }
   EXPECT_NEAR(gb.mean_edge_length * gb.scale, 0.07, 1e-12);
 }
@@ -306,14 +308,20 @@ TEST(Robustness, ZeroAreaTriangleGivesNoNaN)
   Mesh m = test_meshes::to_mesh<Mesh>(soup);
   ASSERT_EQ(m.number_of_faces(), soup.triangles.size());
   const Geometry g(m, get(CGAL::vertex_point, m));
-  EXPECT_EQ(g.face_area.back(), 0.);
-  EXPECT_TRUE(g.face_is_degenerate.back());
+  // The geometry renumbers vertices and faces; find the collinear face by its vertices.
+  std::vector<std::size_t> collinear;
+  for(std::size_t i = n - 3; i < n; ++i) collinear.push_back(g.index(Mesh::Vertex_index(Mesh::size_type(i))));
+  std::size_t f = 0;
+  while(f < g.number_of_faces() && std::find(collinear.begin(), collinear.end(), g.faces[f][0]) == collinear.end()) ++f;
+  ASSERT_LT(f, g.number_of_faces());
+  EXPECT_EQ(g.face_area[f], 0.);
+  EXPECT_TRUE(g.face_is_degenerate[f]);
   auto h = m.add_property_map<Mesh::Vertex_index, double>("v:h", 0.).first;
   auto k = m.add_property_map<Mesh::Vertex_index, double>("v:k", 0.).first;
   FL::compute_mean_curvature(m, h);
   FL::compute_gaussian_curvature(m, k);
   for(auto v : m.vertices()) { EXPECT_TRUE(std::isfinite(h[v])); EXPECT_TRUE(std::isfinite(k[v])); }
-  for(std::size_t i = n - 3; i < n; ++i) EXPECT_EQ(g.mixed_area[i], 0.); // documented: no area, value 0
+  for(std::size_t i : collinear) EXPECT_EQ(g.mixed_area[i], 0.); // documented: no area, value 0
 }
 
 TEST(Robustness, EmptyMeshReturnsCleanly)

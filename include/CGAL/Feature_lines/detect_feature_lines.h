@@ -132,7 +132,7 @@ PolylineOutputIterator detect_feature_lines(const TriangleMesh& tm, PolylineOutp
     internal::iterate(at, np);
     iterations = at.number_of_iterations();
     t_canyon = seconds(t2);
-    internal::write_pipeline_outputs(input, at, measure.scale, np); // input vertices come first in g
+    internal::write_pipeline_outputs(input, g, bool(refined), at, measure.scale, np);
     const auto t3 = Clock::now();
     const std::vector<double> z(at.canyon().data(), at.canyon().data() + at.canyon().size());
     auto polylines = internal::extract_valley_polylines(g, z, valley);

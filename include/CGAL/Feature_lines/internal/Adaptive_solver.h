@@ -3,9 +3,9 @@
 //
 // The default solver of systems (3.10)/(3.11): a model of SparseLinearAlgebraWithFactorTraits_d
 // that tries a Jacobi-preconditioned Krylov method started from the previous iterate (a few
-// iterations on well-shaped meshes) and switches for good to a sparse factorization, whose
-// symbolic analysis is done once, when the Krylov method stalls (slivers make the cotangent
-// Laplacian ill-conditioned).
+// iterations on well-shaped meshes; internal/Block_krylov.h) and switches for good to a sparse
+// factorization, whose symbolic analysis is done once, when the Krylov method stalls (slivers make
+// the cotangent Laplacian ill-conditioned).
 
 #ifndef CGAL_FEATURE_LINES_INTERNAL_ADAPTIVE_SOLVER_H
 #define CGAL_FEATURE_LINES_INTERNAL_ADAPTIVE_SOLVER_H
@@ -13,8 +13,8 @@
 #include <CGAL/Eigen_matrix.h>
 #include <CGAL/Eigen_sparse_matrix.h>
 #include <CGAL/Eigen_vector.h>
+#include <CGAL/Feature_lines/internal/Block_krylov.h>
 
-#include <Eigen/IterativeLinearSolvers>
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseLU>
 
@@ -23,23 +23,18 @@
 namespace CGAL {
 namespace Feature_lines {
 
-/// \ingroup PkgFeatureLinesCanyon
-/// Jacobi preconditioner. A distinct type from `Eigen::DiagonalPreconditioner` on purpose:
-/// `CGAL::Eigen_solver_traits<Eigen::BiCGSTAB<M>>` (default preconditioner) is a specialization
-/// without `factor()`.
-struct Jacobi_preconditioner : Eigen::DiagonalPreconditioner<double>
-{
-};
-
 /*!
  * \ingroup PkgFeatureLinesCanyon
  * \brief The default solver of both systems, a model of `SparseLinearAlgebraWithFactorTraits_d`.
  *
  * It solves with conjugate gradients (symmetric systems) or BiCGSTAB (the paper's u-system),
  * preconditioned by the diagonal and started from the previous solution, to a relative residual
- * of `tolerance()`. If that does not converge within `max_krylov_iterations()` iterations, it switches
- * for the rest of its life to `Eigen::SimplicialLDLT` (symmetric) or `Eigen::SparseLU`, analysing the
- * sparsity pattern once and refactorizing the values at each call of `factor()`.
+ * of `tolerance()` (default \f$10^{-6}\f$); several right-hand sides share each pass over the
+ * matrix (`solve_columns()`), and the loops run in parallel with TBB, with results that do not
+ * depend on the number of threads. If that does not converge within `max_krylov_iterations()`
+ * iterations, it switches for the rest of its life to `Eigen::SimplicialLDLT` (symmetric) or
+ * `Eigen::SparseLU`, analysing the sparsity pattern once and refactorizing the values at each call
+ * of `factor()`.
  * Copies share their state, as copies of `CGAL::Eigen_solver_traits` do.
  */
 class Adaptive_sparse_solver
@@ -68,36 +63,38 @@ public:
     State& s = *state_;
     s.matrix = &A.eigen_object();
     if(s.direct) return factorize();
-    if(s.symmetric) {
-      s.cg.setTolerance(s.tolerance);
-      s.cg.setMaxIterations(s.max_iterations);
-      s.cg.compute(*s.matrix);
-      return s.cg.info() == Eigen::Success;
-    }
-    s.bicgstab.setTolerance(s.tolerance);
-    s.bicgstab.setMaxIterations(s.max_iterations);
-    s.bicgstab.compute(*s.matrix);
-    return s.bicgstab.info() == Eigen::Success;
+    s.csr.assign(*s.matrix);
+    return true;
   }
 
   /// solves with the matrix of the last `factor()`; `X` is the starting guess on input.
   bool linear_solver(const Vector& B, Vector& X)
   {
+    Eigen::MatrixXd x = X;
+    if(!solve_columns(B, x)) return false;
+    X = x.col(0);
+    return true;
+  }
+
+  /// Solves for each column of `B` with the matrix of the last `factor()`, all columns at once.
+  /// \param B the right-hand sides, one per column
+  /// \param X the starting guess on input (same size as `B`), the solutions on output
+  /// \return false if even the factorization fails
+  bool solve_columns(const Eigen::MatrixXd& B, Eigen::MatrixXd& X)
+  {
     State& s = *state_;
     if(!s.direct) {
-      const Eigen::VectorXd guess = X;
-      Eigen::VectorXd x = s.symmetric ? Eigen::VectorXd(s.cg.solveWithGuess(B, guess))
-                                      : Eigen::VectorXd(s.bicgstab.solveWithGuess(B, guess));
-      const bool ok = s.symmetric ? s.cg.info() == Eigen::Success : s.bicgstab.info() == Eigen::Success;
-      if(ok && x.allFinite()) {
-        X = x;
-        return true;
-      }
+      const bool ok = s.symmetric ? s.krylov.conjugate_gradient(s.csr, B, X, s.tolerance, s.max_iterations)
+                                  : s.krylov.bicgstab(s.csr, B, X, s.tolerance, s.max_iterations);
+      if(ok) return true;
       s.direct = true; // stalled: factorize from now on
       if(!factorize()) return false;
     }
-    X = s.symmetric ? Eigen::VectorXd(s.ldlt.solve(B)) : Eigen::VectorXd(s.lu.solve(B));
-    return s.symmetric ? s.ldlt.info() == Eigen::Success : s.lu.info() == Eigen::Success;
+    for(Eigen::Index c = 0; c < B.cols(); ++c) {
+      X.col(c) = s.symmetric ? Eigen::VectorXd(s.ldlt.solve(B.col(c))) : Eigen::VectorXd(s.lu.solve(B.col(c)));
+      if((s.symmetric ? s.ldlt.info() : s.lu.info()) != Eigen::Success) return false;
+    }
+    return true;
   }
 
   /// Solves A X = B at once.
@@ -127,12 +124,14 @@ private:
   struct State
   {
     bool symmetric = true, direct = false;
-    double tolerance = 1e-8;
+    // 1e-6: far below the change of u and z per iteration (1e-3 to 1e-2); the quality benchmark's F1
+    // is the same to 3 decimals on fandisk and anchor at 1e-8, 1e-6 and 1e-5, with fewer iterations.
+    double tolerance = 1e-6;
     int max_iterations = 200;
     const EigenType* matrix = nullptr;
     Eigen::Index analysed_nonzeros = -1, analysed_size = -1;
-    Eigen::ConjugateGradient<EigenType, Eigen::Lower | Eigen::Upper, Jacobi_preconditioner> cg;
-    Eigen::BiCGSTAB<EigenType, Jacobi_preconditioner> bicgstab;
+    internal::Csr_matrix csr;
+    internal::Block_krylov krylov;
     Eigen::SimplicialLDLT<EigenType> ldlt;
     Eigen::SparseLU<EigenType, Eigen::COLAMDOrdering<int> > lu;
   };

@@ -10,9 +10,11 @@
 
 #include <CGAL/Feature_lines/internal/Discrete_geometry.h>
 #include <CGAL/Feature_lines/internal/Fixed_pattern_system.h>
+#include <CGAL/Feature_lines/internal/parallel.h>
 
 #include <Eigen/Core>
 
+#include <chrono>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -52,9 +54,18 @@ struct Canyon_parameters
   }
 };
 
+/// Seconds spent in each part of the iterations so far (for the performance benchmark).
+struct Step_timings
+{
+  double u_assembly = 0., u_solve = 0., z_assembly = 0., z_solve = 0.;
+};
+
 template <class Geometry, class USolver, class ZSolver>
 class Ambrosio_tortorelli
 {
+  typedef std::chrono::steady_clock Clock;
+  static double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
 public:
   typedef Eigen::SparseMatrix<double> Sparse_matrix;
 
@@ -95,15 +106,15 @@ public:
   const Sparse_matrix& u_matrix() const { return u_system_.matrix(); }
   const Sparse_matrix& z_matrix() const { return z_system_.matrix(); }
   const Canyon_parameters& parameters() const { return p_; }
+  const Step_timings& timings() const { return timings_; }
 
   /// Σ_channels |∇u_c|² at each vertex with the vertex gradients (3.5).
   Eigen::VectorXd squared_gradient_norm(const Eigen::MatrixXd& u) const
   {
     Eigen::VectorXd s = Eigen::VectorXd::Zero(u.rows());
     for(Eigen::Index c = 0; c < u.cols(); ++c) {
-      const Eigen::VectorXd col = u.col(c);
-      const auto grad = g_.vertex_gradients(col);
-      for(Eigen::Index i = 0; i < s.size(); ++i) s[i] += grad[std::size_t(i)].squaredNorm();
+      const auto grad = g_.vertex_gradients(u.col(c));
+      parallel_for_each_index(s.size(), [&](std::ptrdiff_t i) { s[i] += grad[std::size_t(i)].squaredNorm(); });
     }
     return s;
   }
@@ -132,44 +143,53 @@ private:
 
   void solve_u()
   {
+    auto start = Clock::now();
     Sparse_matrix& A = u_system_.matrix();
     const double bt = p_.beta * p_.time_step, gt = p_.gamma * p_.time_step;
-    const std::size_t n = g_.number_of_vertices();
-    Eigen::MatrixXd b = u_ + gt * u0_;
+    u_rhs_ = u_ + gt * u0_;
     if(p_.discretization == Smoothing_discretization::PAPER) {
       assemble_paper_u(A, bt);
-      for(std::size_t i = 0; i < n; ++i) A.valuePtr()[diag_pos_[i]] += 1. + gt;
+      parallel_for_each_index(u_rhs_.rows(), [&](std::ptrdiff_t i) { A.valuePtr()[diag_pos_[std::size_t(i)]] += 1. + gt; });
     } else {
       assemble_symmetric_u(A, bt);
-      for(std::size_t i = 0; i < n; ++i) {
-        const double m = g_.mixed_area[i];
-        if(m > 0) b.row(Eigen::Index(i)) *= m;
-        A.valuePtr()[diag_pos_[i]] += (m > 0 ? m : 1.) * (1. + gt); // a vertex without area keeps (3.10)'s identity row
-      }
+      parallel_for_each_index(u_rhs_.rows(), [&](std::ptrdiff_t i) {
+        const double m = g_.mixed_area[std::size_t(i)];
+        if(m > 0) u_rhs_.row(i) *= m;
+        A.valuePtr()[diag_pos_[std::size_t(i)]] += (m > 0 ? m : 1.) * (1. + gt); // a vertex without area keeps (3.10)'s identity row
+      });
     }
-    u_system_.solve(b, u_);
+    timings_.u_assembly += seconds_since(start);
+    start = Clock::now();
+    u_system_.solve(u_rhs_, u_);
+    timings_.u_solve += seconds_since(start);
   }
+
+  // Every loop below is a gather: vertex i writes only the entries of row i (A's pattern is
+  // symmetric, so row i's entries are (i, j) for the j of the 1-ring), hence parallel and
+  // deterministic. `A` is column-major: entry (i, j) lives in column j.
 
   // (3.10): a_ij = δ_ij(1 + γΔt) + βΔt [ z_i²/A_M(i) K_ij - 2 z_i/A(i)² ⟨G_z(i), Σ_{T∋i,j} |T| ∇φ_jT⟩ ],
   // with K the cotangent stiffness (K_ii = Σ w_ij, K_ij = -w_ij) and G_z(i) = Σ_{T∋i} |T| ∇z|_T.
   void assemble_paper_u(Sparse_matrix& A, double bt)
   {
     const Sparse_matrix& K = g_.stiffness;
-    std::copy(K.valuePtr(), K.valuePtr() + K.nonZeros(), A.valuePtr());
-    for(Eigen::Index c = 0; c < A.outerSize(); ++c)
-      for(Sparse_matrix::InnerIterator it(A, c); it; ++it) {
-        const double zi = z_[it.row()];
-        it.valueRef() *= bt * zi * zi * inverse(g_.mixed_area[std::size_t(it.row())]);
+    parallel_for_each_index(A.outerSize(), [&](std::ptrdiff_t j) {
+      for(Eigen::Index k = K.outerIndexPtr()[j]; k < K.outerIndexPtr()[j + 1]; ++k) {
+        const Eigen::Index i = K.innerIndexPtr()[k];
+        A.valuePtr()[k] = K.valuePtr()[k] * bt * z_[i] * z_[i] * inverse(g_.mixed_area[std::size_t(i)]);
       }
+    });
     // G_z(i) / A(i)^2 = ∇z(v_i) / A(i), with the vertex gradient (3.5) (0 where A(i) = 0)
     const std::vector<Vec3> grad_z = g_.vertex_gradients(z_);
-    for(std::size_t f = 0; f < g_.number_of_faces(); ++f)
-      for(int a = 0; a < 3; ++a) {
-        const std::size_t i = g_.faces[f][a];
-        const double coupling = 2. * z_[Eigen::Index(i)] * inverse(g_.ring_area[i]);
+    parallel_for_each_index(z_.size(), [&](std::ptrdiff_t i) {
+      const double coupling = bt * 2. * z_[i] * inverse(g_.ring_area[std::size_t(i)]);
+      for(std::size_t f : g_.vertex_faces[std::size_t(i)]) {
+        const int a = g_.corner_of(f, std::size_t(i));
         for(int b = 0; b < 3; ++b)
-          A.valuePtr()[face_pos_[f][3 * a + b]] -= bt * coupling * g_.face_area[f] * grad_z[i].dot(g_.hat_gradient[f][b]);
+          A.valuePtr()[face_pos_[f][3 * a + b]] -=
+              coupling * g_.face_area[f] * grad_z[std::size_t(i)].dot(g_.hat_gradient[f][b]);
       }
+    });
   }
 
   // Symmetric variant: βΔt K(z²) with K(z²)_ij = Σ_T z̄_T² |T| ∇φ_i·∇φ_j (z̄_T² = mean of z² on T),
@@ -177,57 +197,58 @@ private:
   void assemble_symmetric_u(Sparse_matrix& A, double bt)
   {
     std::fill(A.valuePtr(), A.valuePtr() + A.nonZeros(), 0.);
-    for(std::size_t f = 0; f < g_.number_of_faces(); ++f) {
-      const auto& t = g_.faces[f];
-      double z2 = 0.;
-      for(std::size_t v : t) z2 += z_[Eigen::Index(v)] * z_[Eigen::Index(v)] / 3.;
-      add_face_stiffness(A, face_pos_[f], f, bt * z2);
-    }
-  }
-
-  // Adds w * (the stiffness of face f) into A: the corner-c cotangent weighs the opposite edge.
-  void add_face_stiffness(Sparse_matrix& A, const std::array<Eigen::Index, 9>& pos, std::size_t f, double w) const
-  {
-    for(int c = 0; c < 3; ++c) {
-      const int a = (c + 1) % 3, b = (c + 2) % 3;
-      const double e = 0.5 * w * g_.corner_cot[f][c];
-      A.valuePtr()[pos[3 * a + b]] -= e;
-      A.valuePtr()[pos[3 * b + a]] -= e;
-      A.valuePtr()[pos[3 * a + a]] += e;
-      A.valuePtr()[pos[3 * b + b]] += e;
-    }
+    parallel_for_each_index(z_.size(), [&](std::ptrdiff_t i) {
+      for(std::size_t f : g_.vertex_faces[std::size_t(i)]) {
+        const auto& t = g_.faces[f];
+        double z2 = 0.;
+        for(std::size_t v : t) z2 += z_[Eigen::Index(v)] * z_[Eigen::Index(v)] / 3.;
+        // Row i of the face's stiffness: the edge (a, b) weighs the cotangent of the corner opposite it.
+        const int a = g_.corner_of(f, std::size_t(i));
+        for(int b : {(a + 1) % 3, (a + 2) % 3}) {
+          const double e = 0.5 * bt * z2 * g_.corner_cot[f][3 - a - b];
+          A.valuePtr()[face_pos_[f][3 * a + b]] -= e;
+          A.valuePtr()[face_pos_[f][3 * a + a]] += e;
+        }
+      }
+    });
   }
 
   // (3.11) multiplied by A_M(i), which makes it symmetric positive definite:
   // [A_M (1 + αΔt/ε + βΔt|∇u|²)]_ii + εαΔt K, right-hand side A_M (z^n + αΔt/ε).
   void solve_z()
   {
+    auto start = Clock::now();
     Sparse_matrix& A = z_system_.matrix();
     const double at = p_.alpha * p_.time_step, bt = p_.beta * p_.time_step;
     const Sparse_matrix& K = g_.stiffness;
-    for(Eigen::Index k = 0; k < K.nonZeros(); ++k) A.valuePtr()[k] = p_.epsilon * at * K.valuePtr()[k];
+    parallel_for_each_index(K.nonZeros(), [&](std::ptrdiff_t k) { A.valuePtr()[k] = p_.epsilon * at * K.valuePtr()[k]; });
     const Eigen::VectorXd grad2 = squared_gradient_norm(u_);
-    Eigen::MatrixXd b(z_.size(), 1);
-    for(Eigen::Index i = 0; i < z_.size(); ++i) {
+    z_rhs_.resize(z_.size(), 1);
+    parallel_for_each_index(z_.size(), [&](std::ptrdiff_t i) {
       const double m = g_.mixed_area[std::size_t(i)];
       const double w = m > 0 ? m : 1.; // a vertex without area keeps the unscaled row of (3.11)
       A.valuePtr()[diag_pos_[std::size_t(i)]] += w * (1. + at / p_.epsilon + (m > 0 ? bt * grad2[i] : 0.));
-      b(i, 0) = w * (z_[i] + at / p_.epsilon);
-    }
-    Eigen::MatrixXd z = z_;
-    z_system_.solve(b, z);
-    z_ = z.col(0);
+      z_rhs_(i, 0) = w * (z_[i] + at / p_.epsilon);
+    });
+    z_column_ = z_;
+    timings_.z_assembly += seconds_since(start);
+    start = Clock::now();
+    z_system_.solve(z_rhs_, z_column_);
+    z_ = z_column_.col(0);
+    timings_.z_solve += seconds_since(start);
   }
 
   const Geometry& g_;
   Canyon_parameters p_;
   Eigen::MatrixXd u0_, u_;
   Eigen::VectorXd z_;
+  Eigen::MatrixXd u_rhs_, z_rhs_, z_column_; // reused across iterations
   Fixed_pattern_system<USolver> u_system_;
   Fixed_pattern_system<ZSolver> z_system_;
   std::vector<std::array<Eigen::Index, 9> > face_pos_; // (corner a, corner b) -> value index
   std::vector<Eigen::Index> diag_pos_;
   std::size_t iterations_ = 0;
+  Step_timings timings_;
 };
 
 } // namespace internal

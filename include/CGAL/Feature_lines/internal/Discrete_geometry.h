@@ -13,12 +13,18 @@
 #include <CGAL/boost/graph/named_params_helper.h>
 #include <CGAL/boost/graph/iterator.h>
 #include <CGAL/Dynamic_property_map.h>
+#include <CGAL/Feature_lines/internal/parallel.h>
+#include <CGAL/Simple_cartesian.h>
+#include <CGAL/Spatial_sort_traits_adapter_3.h>
+#include <CGAL/hilbert_sort.h>
+#include <CGAL/property_map.h>
 #include <CGAL/number_utils.h>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <Eigen/SparseCore>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
@@ -51,6 +57,9 @@ auto vertex_range(const TriangleMesh& tm) { return vertices(tm); }
 /// Geometry of one triangle mesh with contiguous vertex and face indices (0..n-1), safe
 /// for meshes with removed elements. Coordinates are stored in double precision and can
 /// be normalized (`p' = scale * (p - center)`) so that results do not depend on units.
+/// Vertices are numbered along a Hilbert curve and faces by their first vertex: neighbours get
+/// near indices, which keeps the sparse products of the solvers in cache on large meshes
+/// (a third less time per iteration at 600K vertices; see benchmark/README.md).
 template <class TriangleMesh>
 class Discrete_geometry
 {
@@ -79,10 +88,25 @@ public:
   std::size_t number_of_vertices() const { return vertex_handles.size(); }
   std::size_t number_of_faces() const { return faces.size(); }
   std::size_t index(vertex_descriptor v) const { return get(vertex_index, v); }
+  /// Per-vertex rows given in the order of `vertices(tm)`, returned in our index order.
+  Eigen::MatrixXd rows_from_mesh_order(const Eigen::MatrixXd& rows) const
+  {
+    Eigen::MatrixXd out(rows.rows(), rows.cols());
+    for(std::size_t i = 0; i < mesh_position.size(); ++i) out.row(Eigen::Index(i)) = rows.row(Eigen::Index(mesh_position[i]));
+    return out;
+  }
+  /// The converse: rows in our index order, returned in the order of `vertices(tm)`.
+  Eigen::MatrixXd rows_in_mesh_order(const Eigen::MatrixXd& rows) const
+  {
+    Eigen::MatrixXd out(rows.rows(), rows.cols());
+    for(std::size_t i = 0; i < mesh_position.size(); ++i) out.row(Eigen::Index(mesh_position[i])) = rows.row(Eigen::Index(i));
+    return out;
+  }
 
   // ---- data, indexed by our contiguous indices ---------------------------------------
   std::vector<vertex_descriptor> vertex_handles;
   Vertex_index_map vertex_index;
+  std::vector<std::size_t> mesh_position;        // position of each vertex in vertices(tm)
   std::vector<Vec3> points;                      // normalized coordinates
   std::vector<Vec3> input_points;                // coordinates as given
   std::vector<std::array<std::size_t, 3> > faces;
@@ -117,15 +141,22 @@ public:
   template <class Values>
   std::vector<Vec3> vertex_gradients(const Values& values) const
   {
-    std::vector<Vec3> g(number_of_vertices(), Vec3::Zero());
-    for(std::size_t f = 0; f < faces.size(); ++f) {
-      const Vec3 gf = face_area[f] * face_gradient(f, values);
-      for(std::size_t c : faces[f]) g[c] += gf;
-    }
-    for(std::size_t i = 0; i < g.size(); ++i)
-      g[i] = ring_area[i] > 0 ? Vec3(g[i] / ring_area[i]) : Vec3::Zero();
+    std::vector<Vec3> weighted(faces.size()); // |T| ∇f|_T
+    parallel_for_each_index(std::ptrdiff_t(faces.size()), [&](std::ptrdiff_t f) {
+      weighted[std::size_t(f)] = face_area[std::size_t(f)] * face_gradient(std::size_t(f), values);
+    });
+    std::vector<Vec3> g(number_of_vertices());
+    parallel_for_each_index(std::ptrdiff_t(g.size()), [&](std::ptrdiff_t i) { // a gather: each vertex writes its own
+      Vec3 sum = Vec3::Zero();
+      for(std::size_t f : vertex_faces[std::size_t(i)]) sum += weighted[f];
+      const double a = ring_area[std::size_t(i)];
+      g[std::size_t(i)] = a > 0 ? Vec3(sum / a) : Vec3::Zero();
+    });
     return g;
   }
+
+  /// The corner of face `f` at vertex `i` (0, 1 or 2).
+  int corner_of(std::size_t f, std::size_t i) const { return faces[f][0] == i ? 0 : (faces[f][1] == i ? 1 : 2); }
 
   /// (3.6): Δf(v_i) = 1/A_M Σ_j w_ij (f_j - f_i); 0 where A_M = 0.
   Eigen::VectorXd laplacian(const Eigen::VectorXd& values) const
@@ -185,17 +216,25 @@ private:
   template <class VertexPointMap>
   void read_mesh(const TriangleMesh& tm, VertexPointMap vpm)
   {
-    const std::size_t nv = vertex_range(tm).size();
-    vertex_handles.reserve(nv);
-    input_points.reserve(nv);
+    std::vector<vertex_descriptor> handles;
+    std::vector<Vec3> points_in_mesh_order;
+    handles.reserve(vertex_range(tm).size());
+    points_in_mesh_order.reserve(handles.capacity());
     for(vertex_descriptor v : vertex_range(tm)) {
-      put(vertex_index, v, vertex_handles.size());
-      vertex_handles.push_back(v);
       const auto& p = get(vpm, v);
       const Vec3 q(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
       if(!std::isfinite(q[0]) || !std::isfinite(q[1]) || !std::isfinite(q[2]))
         throw std::invalid_argument("CGAL::Feature_lines: the mesh has a vertex with a NaN or infinite coordinate");
-      input_points.push_back(q);
+      handles.push_back(v);
+      points_in_mesh_order.push_back(q);
+    }
+    mesh_position = hilbert_order(points_in_mesh_order);
+    vertex_handles.reserve(handles.size());
+    input_points.reserve(handles.size());
+    for(std::size_t k : mesh_position) {
+      put(vertex_index, handles[k], vertex_handles.size());
+      vertex_handles.push_back(handles[k]);
+      input_points.push_back(points_in_mesh_order[k]);
     }
     faces.reserve(face_range(tm).size());
     for(face_descriptor f : face_range(tm)) {
@@ -204,18 +243,42 @@ private:
       for(vertex_descriptor v : CGAL::vertices_around_face(halfedge(f, tm), tm)) t[c++] = get(vertex_index, v);
       faces.push_back(t);
     }
+    auto first_vertex = [](const std::array<std::size_t, 3>& t) { return (std::min)({t[0], t[1], t[2]}); };
+    std::stable_sort(faces.begin(), faces.end(),
+                     [&](const auto& a, const auto& b) { return first_vertex(a) < first_vertex(b); });
   }
 
+  // The positions in `points` sorted along a Hilbert curve (CGAL's median policy: deterministic).
+  static std::vector<std::size_t> hilbert_order(const std::vector<Vec3>& points)
+  {
+    typedef CGAL::Simple_cartesian<double> Sort_kernel;
+    std::vector<Sort_kernel::Point_3> p;
+    p.reserve(points.size());
+    for(const Vec3& q : points) p.emplace_back(q.x(), q.y(), q.z());
+    std::vector<std::size_t> order(points.size());
+    for(std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    typedef CGAL::Spatial_sort_traits_adapter_3<Sort_kernel, typename CGAL::Pointer_property_map<Sort_kernel::Point_3>::type> Traits;
+    CGAL::hilbert_sort(order.begin(), order.end(), Traits(CGAL::make_property_map(p)));
+    return order;
+  }
+
+  // The box is that of the vertices used by faces, so that isolated vertices change nothing.
+  // Halving before adding keeps any finite coordinates from overflowing.
   void normalize(double unit_edge_length)
   {
     Vec3 lo = Vec3::Constant(std::numeric_limits<double>::max()), hi = -lo;
-    for(const Vec3& p : input_points) { lo = lo.cwiseMin(p); hi = hi.cwiseMax(p); }
-    if(!input_points.empty()) { center = 0.5 * (lo + hi); bbox_diagonal = (hi - lo).norm(); }
+    auto extend = [&](const Vec3& p) { lo = lo.cwiseMin(p); hi = hi.cwiseMax(p); };
+    if(faces.empty()) for(const Vec3& p : input_points) extend(p);
+    for(const auto& t : faces) for(std::size_t i : t) extend(input_points[i]);
+    if(!input_points.empty()) { center = 0.5 * lo + 0.5 * hi; bbox_diagonal = 2 * (0.5 * hi - 0.5 * lo).stableNorm(); }
     double sum = 0.;
     std::size_t count = 0;
     for(const auto& t : faces)
-      for(int c = 0; c < 3; ++c) { sum += (input_points[t[c]] - input_points[t[(c + 1) % 3]]).norm(); ++count; }
+      for(int c = 0; c < 3; ++c) { sum += (input_points[t[c]] - input_points[t[(c + 1) % 3]]).stableNorm(); ++count; }
     mean_edge_length = count > 0 ? sum / count : 0.;
+    if(!std::isfinite(bbox_diagonal) || !std::isfinite(mean_edge_length))
+      throw std::invalid_argument("CGAL::Feature_lines: the mesh's coordinates are too large: its bounding box "
+                                  "or edge lengths overflow double precision");
     scale = (unit_edge_length > 0 && mean_edge_length > 0) ? unit_edge_length / mean_edge_length : 1.;
     if(!std::isfinite(scale) || scale <= 0) scale = 1.;
     points.resize(input_points.size());

@@ -30,6 +30,14 @@ struct Has_solve_with_guess<S, std::void_t<decltype(std::declval<S&>().solver().
                                    std::declval<const Eigen::VectorXd&>(), std::declval<const Eigen::VectorXd&>()))> >
   : std::true_type {};
 
+// Solvers that take all right-hand sides at once (`Adaptive_sparse_solver::solve_columns`).
+template <class S, class = void>
+struct Has_solve_columns : std::false_type {};
+template <class S>
+struct Has_solve_columns<S, std::void_t<decltype(std::declval<S&>().solve_columns(
+                                std::declval<const Eigen::MatrixXd&>(), std::declval<Eigen::MatrixXd&>()))> >
+  : std::true_type {};
+
 template <class Solver>
 class Fixed_pattern_system
 {
@@ -75,6 +83,11 @@ public:
     for(std::size_t k = 0; k < source_.size(); ++k) stored.valuePtr()[k] = values_.valuePtr()[source_[k]];
     typename Solver::NT d;
     if(!solver_.factor(matrix_, d)) fail("factorization");
+    if constexpr(Has_solve_columns<Solver>::value) {
+      if(!solver_.solve_columns(b, x)) fail("solve");
+      if(!x.allFinite()) fail("solve (non-finite solution)");
+      return;
+    }
     for(Eigen::Index c = 0; c < b.cols(); ++c) {
       Vector rhs(b.rows()), sol(b.rows());
       for(Eigen::Index i = 0; i < b.rows(); ++i) { rhs[i] = b(i, c); sol[i] = x(i, c); }

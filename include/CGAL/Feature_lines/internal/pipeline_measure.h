@@ -42,7 +42,10 @@ Vec3 camera_from_parameters(const NP& np, const char* measure)
     throw std::invalid_argument(std::string("CGAL::Feature_lines::detect_feature_lines: the ") + measure +
                                 " measure needs a camera_position");
   } else {
-    return to_vec3(parameters::get_parameter(np, internal_np::camera_position));
+    const Vec3 c = to_vec3(parameters::get_parameter(np, internal_np::camera_position));
+    if(!c.allFinite())
+      throw std::invalid_argument("CGAL::Feature_lines::detect_feature_lines: the camera_position has a NaN or infinite coordinate");
+    return c;
   }
 }
 
@@ -67,7 +70,10 @@ Pipeline_measure pipeline_measure(const Geometry& g, const InputGeometry& input,
                                   const NP& np, double unit)
 {
   const double h = unit > 0 ? unit : g.mean_edge_length; // the internal mean edge length
-  auto on_g = [&](const Eigen::MatrixXd& at_input) { return refinement ? refinement->interpolate(at_input) : at_input; };
+  // The refined mesh numbers the input vertices first and `g` renumbers them spatially.
+  auto on_g = [&](const Eigen::MatrixXd& at_input) {
+    return refinement ? g.rows_from_mesh_order(refinement->interpolate(at_input)) : at_input;
+  };
   if constexpr(!parameters::is_default_parameter<NP, internal_np::vertex_measure_map_t>::value) {
     const double s = measure_scale(np, 1.);
     return {on_g(read_measure(input, parameters::get_parameter(np, internal_np::vertex_measure_map), s)), s};
@@ -105,13 +111,20 @@ Pipeline_measure pipeline_measure(const Geometry& g, const InputGeometry& input,
   }
 }
 
-template <class Geometry, class AT, class NP>
-void write_pipeline_outputs(const Geometry& g, const AT& at, double scale, const NP& np)
+// Writes z and u (unscaled) to the output maps of `np`, on the input mesh (geometry `input`);
+// `g` is the geometry iterated on, `refined` whether it is the refinement of `input`.
+template <class InputGeometry, class Geometry, class AT, class NP>
+void write_pipeline_outputs(const InputGeometry& input, const Geometry& g, bool refined, const AT& at, double scale,
+                            const NP& np)
 {
+  const Eigen::Index n = Eigen::Index(input.number_of_vertices());
+  auto on_input = [&](const Eigen::MatrixXd& at_g) -> Eigen::MatrixXd {
+    return refined ? Eigen::MatrixXd(g.rows_in_mesh_order(at_g).topRows(n)) : at_g; // input vertices come first
+  };
   if constexpr(!parameters::is_default_parameter<NP, internal_np::vertex_canyon_map_t>::value)
-    write_rows(g, Eigen::MatrixXd(at.canyon()), parameters::get_parameter(np, internal_np::vertex_canyon_map));
+    write_rows(input, on_input(at.canyon()), parameters::get_parameter(np, internal_np::vertex_canyon_map));
   if constexpr(!parameters::is_default_parameter<NP, internal_np::vertex_smoothed_map_t>::value)
-    write_rows(g, Eigen::MatrixXd(at.smoothed() / scale), parameters::get_parameter(np, internal_np::vertex_smoothed_map));
+    write_rows(input, on_input(at.smoothed() / scale), parameters::get_parameter(np, internal_np::vertex_smoothed_map));
 }
 
 } // namespace internal

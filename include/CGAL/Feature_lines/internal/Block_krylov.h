@@ -1,0 +1,295 @@
+// Copyright (c) 2026 CGAL Feature Lines contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Jacobi-preconditioned conjugate gradients and BiCGSTAB on k right-hand sides at once, the
+// Krylov path of `Adaptive_sparse_solver`. Why not Eigen's: one pass over the matrix serves every
+// channel of u, the vector updates are fused with the products, and the loops run in parallel
+// over fixed blocks of rows (TBB when CGAL is linked with it). Every reduction is summed block by
+// block in a fixed order, so the result is the same with any number of threads.
+
+#ifndef CGAL_FEATURE_LINES_INTERNAL_BLOCK_KRYLOV_H
+#define CGAL_FEATURE_LINES_INTERNAL_BLOCK_KRYLOV_H
+
+#include <Eigen/Core>
+#include <Eigen/SparseCore>
+
+#include <CGAL/Feature_lines/internal/parallel.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <vector>
+
+namespace CGAL {
+namespace Feature_lines {
+namespace internal {
+
+/// A square matrix in compressed sparse rows, refreshed from a column-major Eigen matrix whose
+/// pattern is analysed once.
+class Csr_matrix
+{
+public:
+  typedef Eigen::SparseMatrix<double> Csc;
+
+  /// Takes the values of `a`; rebuilds the row structure only when the pattern changed.
+  void assign(const Csc& a)
+  {
+    if(!same_pattern(a)) analyse(a);
+    const double* v = a.valuePtr();
+    for(std::size_t k = 0; k < value_.size(); ++k) value_[k] = v[csc_position_[k]];
+    inverse_diagonal_.assign(std::size_t(n_), 1.);
+    for(std::size_t k = 0; k < diagonal_position_.size(); ++k) {
+      const double d = value_[std::size_t(diagonal_position_[k])];
+      if(d != 0) inverse_diagonal_[std::size_t(diagonal_row_[k])] = 1. / d; // Eigen's Jacobi: 1 where the diagonal is 0
+    }
+  }
+
+  Eigen::Index rows() const { return n_; }
+  double inverse_diagonal(Eigen::Index i) const { return inverse_diagonal_[std::size_t(i)]; }
+
+  /// Row i of A times column c of x.
+  double row_times(Eigen::Index i, const Eigen::MatrixXd& x, Eigen::Index c) const
+  {
+    const double* xc = x.data() + c * x.rows();
+    double s = 0.;
+    for(int k = row_start_[std::size_t(i)]; k < row_start_[std::size_t(i) + 1]; ++k)
+      s += value_[std::size_t(k)] * xc[column_[std::size_t(k)]];
+    return s;
+  }
+
+private:
+  bool same_pattern(const Csc& a) const
+  {
+    return a.rows() == n_ && a.isCompressed() && Eigen::Index(csc_outer_.size()) == n_ + 1 &&
+           std::equal(csc_outer_.begin(), csc_outer_.end(), a.outerIndexPtr()) &&
+           std::equal(csc_inner_.begin(), csc_inner_.end(), a.innerIndexPtr());
+  }
+
+  void analyse(const Csc& a0)
+  {
+    Csc a = a0;
+    a.makeCompressed();
+    n_ = a.rows();
+    const std::size_t nnz = std::size_t(a.nonZeros());
+    csc_outer_.assign(a.outerIndexPtr(), a.outerIndexPtr() + n_ + 1);
+    csc_inner_.assign(a.innerIndexPtr(), a.innerIndexPtr() + nnz);
+    row_start_.assign(std::size_t(n_) + 1, 0);
+    for(int i : csc_inner_) ++row_start_[std::size_t(i) + 1];
+    for(std::size_t i = 0; i < std::size_t(n_); ++i) row_start_[i + 1] += row_start_[i];
+    std::vector<int> next(row_start_.begin(), row_start_.end() - 1);
+    column_.resize(nnz);
+    csc_position_.resize(nnz);
+    diagonal_position_.clear();
+    diagonal_row_.clear();
+    for(int j = 0; j < int(n_); ++j)
+      for(int k = csc_outer_[std::size_t(j)]; k < csc_outer_[std::size_t(j) + 1]; ++k) {
+        const int i = csc_inner_[std::size_t(k)], slot = next[std::size_t(i)]++;
+        column_[std::size_t(slot)] = j;
+        csc_position_[std::size_t(slot)] = k;
+        if(i == j) { diagonal_position_.push_back(slot); diagonal_row_.push_back(i); }
+      }
+    value_.resize(nnz);
+  }
+
+  Eigen::Index n_ = -1;
+  std::vector<int> csc_outer_, csc_inner_;                     // the analysed pattern
+  std::vector<int> row_start_, column_, csc_position_;         // CSR structure, and where each value comes from
+  std::vector<int> diagonal_position_, diagonal_row_;
+  std::vector<double> value_, inverse_diagonal_;
+};
+
+/// Reusable vectors and per-block partial sums of the Krylov iterations.
+class Block_krylov
+{
+public:
+  /// Relative residual |b - A x| <= tolerance |b| for every column, within `max_iterations`.
+  /// `x` holds the starting guess. Returns false if a column does not converge or breaks down.
+  bool conjugate_gradient(const Csr_matrix& A, const Eigen::MatrixXd& b, Eigen::MatrixXd& x, double tolerance,
+                          int max_iterations)
+  {
+    const Eigen::Index n = A.rows(), k = b.cols();
+    resize(n, k, 3);
+    Eigen::MatrixXd &r = w_[0], &z = w_[1], &p = w_[2], &q = w_[3];
+    // r = b - A x, z = D^-1 r, p = z; sums (r, z), (r, r), (b, b)
+    run(n, k, 3, [&](Eigen::Index i, Eigen::Index c, double* s) {
+      r(i, c) = b(i, c) - A.row_times(i, x, c);
+      z(i, c) = A.inverse_diagonal(i) * r(i, c);
+      p(i, c) = z(i, c);
+      s[0] += r(i, c) * z(i, c);
+      s[1] += r(i, c) * r(i, c);
+      s[2] += b(i, c) * b(i, c);
+    });
+    std::vector<double> rz = column_sums(0), bound = column_sums(2);
+    std::vector<char> active = not_converged(column_sums(1), scaled(bound, tolerance * tolerance));
+    zero_trivial_columns(bound, x, active);
+    for(double& t : bound) t *= tolerance * tolerance;
+    for(int it = 0; it < max_iterations && any(active); ++it) {
+      run(n, k, 1, [&](Eigen::Index i, Eigen::Index c, double* s) { // q = A p, (p, q)
+        q(i, c) = A.row_times(i, p, c);
+        s[0] += p(i, c) * q(i, c);
+      }, active);
+      const std::vector<double> pq = column_sums(0);
+      std::vector<double> alpha(std::size_t(k), 0.);
+      for(std::size_t c = 0; c < std::size_t(k); ++c)
+        if(active[c]) {
+          if(!(pq[c] > 0)) return false; // not positive definite
+          alpha[c] = rz[c] / pq[c];
+        }
+      run(n, k, 2, [&](Eigen::Index i, Eigen::Index c, double* s) {
+        x(i, c) += alpha[std::size_t(c)] * p(i, c);
+        r(i, c) -= alpha[std::size_t(c)] * q(i, c);
+        z(i, c) = A.inverse_diagonal(i) * r(i, c);
+        s[0] += r(i, c) * z(i, c);
+        s[1] += r(i, c) * r(i, c);
+      }, active);
+      const std::vector<double> rz_new = column_sums(0);
+      const std::vector<char> still = not_converged(column_sums(1), bound);
+      std::vector<double> beta(std::size_t(k), 0.);
+      for(std::size_t c = 0; c < std::size_t(k); ++c) {
+        if(active[c]) beta[c] = rz_new[c] / rz[c];
+        active[c] = active[c] && still[c];
+      }
+      rz = rz_new;
+      run(n, k, 0, [&](Eigen::Index i, Eigen::Index c, double*) { p(i, c) = z(i, c) + beta[std::size_t(c)] * p(i, c); },
+          active);
+    }
+    return !any(active) && x.allFinite();
+  }
+
+  /// The same contract for a general (non-symmetric) matrix, with BiCGSTAB.
+  bool bicgstab(const Csr_matrix& A, const Eigen::MatrixXd& b, Eigen::MatrixXd& x, double tolerance,
+                int max_iterations)
+  {
+    const Eigen::Index n = A.rows(), k = b.cols();
+    resize(n, k, 3);
+    Eigen::MatrixXd &r = w_[0], &r_hat = w_[1], &p = w_[2], &v = w_[3], &y = w_[4], &z = w_[5], &t = w_[6];
+    run(n, k, 3, [&](Eigen::Index i, Eigen::Index c, double* s) { // r = r_hat = b - A x, p = v = 0
+      r(i, c) = r_hat(i, c) = b(i, c) - A.row_times(i, x, c);
+      p(i, c) = v(i, c) = 0.;
+      s[0] += r(i, c) * r(i, c);
+      s[1] += b(i, c) * b(i, c);
+    });
+    std::vector<double> rho = column_sums(0), bound = column_sums(1);
+    std::vector<char> active = not_converged(rho, scaled(bound, tolerance * tolerance));
+    zero_trivial_columns(bound, x, active);
+    for(double& s : bound) s *= tolerance * tolerance;
+    const std::size_t kk = std::size_t(k);
+    std::vector<double> rho_old(kk, 1.), alpha(kk, 1.), omega(kk, 1.), beta(kk, 0.);
+    for(int it = 0; it < max_iterations && any(active); ++it) {
+      for(std::size_t c = 0; c < kk; ++c)
+        if(active[c]) {
+          if(!(std::abs(rho[c]) > 0) || !(omega[c] != 0)) return false; // breakdown: the caller factorizes
+          beta[c] = (rho[c] / rho_old[c]) * (alpha[c] / omega[c]);
+        }
+      run(n, k, 0, [&](Eigen::Index i, Eigen::Index c, double*) { // p = r + β(p - ωv), y = D^-1 p
+        p(i, c) = r(i, c) + beta[std::size_t(c)] * (p(i, c) - omega[std::size_t(c)] * v(i, c));
+        y(i, c) = A.inverse_diagonal(i) * p(i, c);
+      }, active);
+      run(n, k, 1, [&](Eigen::Index i, Eigen::Index c, double* s) { // v = A y, (r_hat, v)
+        v(i, c) = A.row_times(i, y, c);
+        s[0] += r_hat(i, c) * v(i, c);
+      }, active);
+      const std::vector<double> rv = column_sums(0);
+      for(std::size_t c = 0; c < kk; ++c)
+        if(active[c]) {
+          if(!(std::abs(rv[c]) > 0)) return false;
+          alpha[c] = rho[c] / rv[c];
+        }
+      run(n, k, 0, [&](Eigen::Index i, Eigen::Index c, double*) { // s = r - αv (in r), z = D^-1 s
+        r(i, c) -= alpha[std::size_t(c)] * v(i, c);
+        z(i, c) = A.inverse_diagonal(i) * r(i, c);
+      }, active);
+      run(n, k, 2, [&](Eigen::Index i, Eigen::Index c, double* s) { // t = A z, (t, s), (t, t)
+        t(i, c) = A.row_times(i, z, c);
+        s[0] += t(i, c) * r(i, c);
+        s[1] += t(i, c) * t(i, c);
+      }, active);
+      const std::vector<double> ts = column_sums(0), tt = column_sums(1);
+      for(std::size_t c = 0; c < kk; ++c) omega[c] = tt[c] > 0 ? ts[c] / tt[c] : 0.;
+      run(n, k, 2, [&](Eigen::Index i, Eigen::Index c, double* s) { // x += αy + ωz, r = s - ωt
+        x(i, c) += alpha[std::size_t(c)] * y(i, c) + omega[std::size_t(c)] * z(i, c);
+        r(i, c) -= omega[std::size_t(c)] * t(i, c);
+        s[0] += r(i, c) * r(i, c);
+        s[1] += r_hat(i, c) * r(i, c);
+      }, active);
+      const std::vector<char> still = not_converged(column_sums(0), bound);
+      const std::vector<double> rho_new = column_sums(1);
+      for(std::size_t c = 0; c < kk; ++c)
+        if(active[c]) {
+          rho_old[c] = rho[c];
+          rho[c] = rho_new[c];
+          active[c] = still[c];
+        }
+    }
+    return !any(active) && x.allFinite();
+  }
+
+private:
+  static std::vector<double> scaled(std::vector<double> v, double f)
+  {
+    for(double& t : v) t *= f;
+    return v;
+  }
+  static bool any(const std::vector<char>& a) { return std::find(a.begin(), a.end(), 1) != a.end(); }
+  static std::vector<char> not_converged(const std::vector<double>& rr, const std::vector<double>& bound)
+  {
+    std::vector<char> a(rr.size());
+    for(std::size_t c = 0; c < rr.size(); ++c) a[c] = !(rr[c] <= bound[c]);
+    return a;
+  }
+
+  void resize(Eigen::Index n, Eigen::Index k, int sums)
+  {
+    for(Eigen::MatrixXd& w : w_)
+      if(w.rows() != n || w.cols() != k) w.resize(n, k);
+    blocks_ = number_of_blocks(n);
+    k_ = k;
+    partial_.reserve(std::size_t(blocks_ * k * sums));
+  }
+
+  // Columns with b = 0 have the solution 0 (a relative residual is undefined there).
+  static void zero_trivial_columns(const std::vector<double>& bb, Eigen::MatrixXd& x, std::vector<char>& active)
+  {
+    for(std::size_t c = 0; c < bb.size(); ++c)
+      if(bb[c] == 0) {
+        x.col(Eigen::Index(c)).setZero();
+        active[c] = 0;
+      }
+  }
+
+  // Applies f(i, c, sums of block) to every row i and active column c; `sums` quantities per
+  // block and column are accumulated, then `column_sums(q)` adds them block by block in order.
+  template <class F>
+  void run(Eigen::Index n, Eigen::Index k, int sums, const F& f, const std::vector<char>& active = {})
+  {
+    sums_ = sums;
+    partial_.assign(std::size_t(blocks_ * k * (std::max)(sums, 1)), 0.);
+    for_each_block(n, [&](std::ptrdiff_t block, std::ptrdiff_t begin, std::ptrdiff_t end) {
+      for(Eigen::Index c = 0; c < k; ++c) {
+        if(!active.empty() && !active[std::size_t(c)]) continue;
+        double s[3] = {0., 0., 0.};
+        for(Eigen::Index i = begin; i < end; ++i) f(i, c, s);
+        for(int q = 0; q < sums; ++q) partial_[std::size_t((block * k + c) * sums + q)] = s[q];
+      }
+    });
+  }
+
+  std::vector<double> column_sums(int q) const
+  {
+    std::vector<double> total(std::size_t(k_), 0.);
+    for(Eigen::Index block = 0; block < blocks_; ++block)
+      for(Eigen::Index c = 0; c < k_; ++c) total[std::size_t(c)] += partial_[std::size_t((block * k_ + c) * sums_ + q)];
+    return total;
+  }
+
+  std::array<Eigen::MatrixXd, 7> w_;
+  std::vector<double> partial_;
+  Eigen::Index blocks_ = 0, k_ = 0;
+  int sums_ = 0;
+};
+
+} // namespace internal
+} // namespace Feature_lines
+} // namespace CGAL
+
+#endif
