@@ -14,3 +14,5 @@ endforeach()
 # The pipeline tests also run the command-line tool.
 add_dependencies(test_detect feature_lines)
 target_compile_definitions(test_detect PRIVATE FEATURE_LINES_TOOL="$<TARGET_FILE:feature_lines>")
+add_dependencies(test_robustness feature_lines)
+target_compile_definitions(test_robustness PRIVATE FEATURE_LINES_TOOL="$<TARGET_FILE:feature_lines>")

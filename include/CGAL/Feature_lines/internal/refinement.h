@@ -81,7 +81,7 @@ std::optional<Refinement> refine(const Geometry& g, int levels)
       const auto key = std::make_pair((std::min)(a, b), (std::max)(a, b));
       const auto found = midpoint_of.find(key);
       if(found != midpoint_of.end()) return found->second;
-      points.push_back(0.5 * (points[a] + points[b]));
+      points.push_back(0.5 * points[a] + 0.5 * points[b]); // no overflow near DBL_MAX
       r.parents.push_back(key);
       return midpoint_of[key] = points.size() - 1;
     };
