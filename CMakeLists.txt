@@ -34,10 +34,11 @@ if(TARGET CGAL::TBB_support)
   target_link_libraries(CGAL_Feature_lines INTERFACE CGAL::TBB_support)
 endif()
 
-option(FEATURE_LINES_SANITIZE "Build tests with AddressSanitizer and UBSan" OFF)
+# Every target (tests, tool, examples) with ASan and UBSan; a UBSan report aborts, so it fails the test.
+option(FEATURE_LINES_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 if(FEATURE_LINES_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
-  add_link_options(-fsanitize=address,undefined)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
 endif()
 
 # CGAL's data set (Debian: libcgal-demo, data.tar.gz) for tests and examples on real meshes.
