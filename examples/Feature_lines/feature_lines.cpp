@@ -20,6 +20,8 @@
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 
+#include "ply_check.h"
+
 #include <chrono>
 #include <cstdio>
 #include <fstream>
@@ -131,39 +133,6 @@ Options parse(int argc, char** argv)
   return o;
 }
 
-// CGAL 5.5's Surface_mesh PLY reader uses the face indices of the file unchecked (a heap overflow,
-// found by the fuzzer): the file is checked with the generic soup reader first.
-bool ply_indices_in_range(const std::string& path)
-{
-  // Its header parser also adds a property to the last element unchecked (a "property" line
-  // before any "element" line is undefined behaviour) and reads a negative element count as a
-  // huge one (the readers then loop for ever): both found by the fuzzer too.
-  std::ifstream header(path, std::ios::binary | std::ios::ate);
-  const auto file_size = static_cast<unsigned long long>(header.tellg());
-  header.seekg(0);
-  bool element = false;
-  for(std::string line, keyword; std::getline(header, line) && keyword != "end_header";) {
-    std::istringstream words(line);
-    words >> keyword;
-    if(keyword == "element") {
-      std::string name, count;
-      words >> name >> count;
-      if(count.empty() || count.size() > 18 || count.find_first_not_of("0123456789") != std::string::npos ||
-         std::stoull(count) > file_size)
-        return false;
-      element = true;
-    }
-    if(keyword == "property" && !element) return false;
-  }
-  std::vector<K::Point_3> points;
-  std::vector<std::vector<std::size_t> > polygons;
-  std::ifstream is(path, std::ios::binary);
-  if(!CGAL::IO::read_PLY(is, points, polygons)) return false;
-  for(const auto& polygon : polygons)
-    for(std::size_t i : polygon) if(i >= points.size()) return false;
-  return true;
-}
-
 Mesh read_mesh(const std::string& path)
 {
   Mesh mesh;
@@ -174,7 +143,7 @@ Mesh read_mesh(const std::string& path)
   // other vertex properties (for --measure scalar:NAME); the file-name overload is the generic one.
   std::ifstream ply(path, std::ios::binary);
   const bool is_ply = ext == "ply" || ext == "PLY";
-  const bool ok = is_ply ? ply_indices_in_range(path) && CGAL::IO::read_PLY(ply, mesh) : CGAL::IO::read_polygon_mesh(path, mesh);
+  const bool ok = is_ply ? ply_indices_in_range<K::Point_3>(path) && CGAL::IO::read_PLY(ply, mesh) : CGAL::IO::read_polygon_mesh(path, mesh);
   if(!ok) throw std::runtime_error("cannot read a polygon mesh from '" + path + "' (unknown format or invalid mesh)");
   if(mesh.number_of_faces() == 0) throw std::runtime_error("'" + path + "' has no faces");
   if(!CGAL::is_triangle_mesh(mesh) && !CGAL::Polygon_mesh_processing::triangulate_faces(mesh))

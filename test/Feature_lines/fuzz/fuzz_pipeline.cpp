@@ -13,6 +13,8 @@
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 
+#include "../../../examples/Feature_lines/ply_check.h" // the tool's own check
+
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -29,39 +31,6 @@ namespace {
 
 const std::size_t max_faces = 3000; // keeps one run well under a second
 
-// As the tool: CGAL 5.5's Surface_mesh PLY reader does not check face indices (a heap overflow
-// this target found), so the file is read as a soup and checked first.
-bool ply_indices_in_range(const std::string& path)
-{
-  // Its header parser also adds a property to the last element unchecked (a "property" line
-  // before any "element" line is undefined behaviour) and reads a negative element count as a
-  // huge one (the readers then loop for ever): both found by the fuzzer too.
-  std::ifstream header(path, std::ios::binary | std::ios::ate);
-  const auto file_size = static_cast<unsigned long long>(header.tellg());
-  header.seekg(0);
-  bool element = false;
-  for(std::string line, keyword; std::getline(header, line) && keyword != "end_header";) {
-    std::istringstream words(line);
-    words >> keyword;
-    if(keyword == "element") {
-      std::string name, count;
-      words >> name >> count;
-      if(count.empty() || count.size() > 18 || count.find_first_not_of("0123456789") != std::string::npos ||
-         std::stoull(count) > file_size)
-        return false;
-      element = true;
-    }
-    if(keyword == "property" && !element) return false;
-  }
-  std::vector<K::Point_3> points;
-  std::vector<std::vector<std::size_t> > polygons;
-  std::ifstream is(path, std::ios::binary);
-  if(!CGAL::IO::read_PLY(is, points, polygons)) return false;
-  for(const auto& polygon : polygons)
-    for(std::size_t i : polygon) if(i >= points.size()) return false;
-  return true;
-}
-
 // As the tool's read_mesh(): PLY through Surface_mesh's stream reader, the rest by extension.
 bool read_like_the_tool(const std::string& bytes, Mesh& mesh)
 {
@@ -71,7 +40,7 @@ bool read_like_the_tool(const std::string& bytes, Mesh& mesh)
   bool ok = false;
   try {
     std::ifstream is(path, std::ios::binary);
-    ok = ply ? ply_indices_in_range(path) && CGAL::IO::read_PLY(is, mesh) : CGAL::IO::read_polygon_mesh(path, mesh);
+    ok = ply ? ply_indices_in_range<K::Point_3>(path) && CGAL::IO::read_PLY(is, mesh) : CGAL::IO::read_polygon_mesh(path, mesh);
     ok = ok && mesh.number_of_faces() > 0 && mesh.number_of_faces() <= max_faces;
     ok = ok && (CGAL::is_triangle_mesh(mesh) || CGAL::Polygon_mesh_processing::triangulate_faces(mesh));
     ok = ok && mesh.number_of_faces() <= max_faces;
