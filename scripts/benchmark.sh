@@ -1,19 +1,17 @@
 #!/usr/bin/env bash
 # Builds the benchmarks (Release) and prints the quality and speed tables of benchmark/README.md.
-# About 15 minutes on 2 cores; `--quick` skips the 600K-vertex row.
+# About 15 minutes on 2 cores; `--quick` skips the Loop-subdivided rows (150K to 710K vertices).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 cmake -S . -B build-bench -DCMAKE_BUILD_TYPE=Release -DFEATURE_LINES_BUILD_BENCHMARKS=ON \
   -DFEATURE_LINES_DATA_DIR="$PWD/data" >/dev/null
-cmake --build build-bench -j2 --target quality_benchmark performance_benchmark baseline_table \
-  ridges_timing
+cmake --build build-bench -j2 --target quality_benchmark performance_benchmark baseline_table
 B=build-bench/benchmark/Feature_lines
 M=data/meshes
 echo "== quality: CGAL meshes"; $B/quality_benchmark $M/fandisk.off $M/anchor.off $M/joint.off
 echo "== quality: generated meshes with analytic creases"; $B/quality_benchmark
 echo "== speed"; $B/performance_benchmark $M/fandisk.off $M/armadillo.off
-if [ "${1:-}" != "--quick" ]; then $B/performance_benchmark --loop 2 $M/bunny00.off; fi
-echo "== speed: CGAL Ridges_3 (jet fitting + crest lines), up to ~200K vertices"
-$B/ridges_timing $M/fandisk.off $M/bunny00.off $M/armadillo.off
-$B/ridges_timing --loop 1 $M/bunny00.off
+if [ "${1:-}" != "--quick" ]; then
+  $B/performance_benchmark --loop 2 $M/bunny00.off $M/refined_elephant.off
+fi

@@ -1,8 +1,11 @@
 // Performance benchmark (issue 5): time per stage and peak memory of detect_feature_lines on
-// meshes from ~40K to ~600K vertices (CGAL's data set and its Loop subdivisions), beside the
-// paper's Table 5.1 and CGAL's detect_sharp_edges measured in the same run.
+// meshes from ~40K to ~700K vertices (CGAL's data set and its Loop subdivisions), beside the
+// paper's Table 5.1, with CGAL's detect_sharp_edges and, up to 250K vertices, Ridges_3 (jet fitting
+// + crest lines, ridges_baseline.h) measured in the same run.
 //
 // Usage: performance_benchmark [--loop K] MESH ...   (each mesh, then K Loop subdivisions of it)
+#include "ridges_baseline.h"
+
 #include <CGAL/Feature_lines/detect_feature_lines.h>
 #include <CGAL/Feature_lines/internal/Discrete_geometry.h>
 
@@ -89,12 +92,20 @@ void run(const std::string& name, const Mesh& m)
   CGAL::Polygon_mesh_processing::detect_sharp_edges(m, 60., sharp);
   const double t_sharp = since(t);
 
+  double t_ridges = -1.; // Ridges_3 only up to ~200K vertices, as the issue asks (15 s at 151K)
+  if(m.number_of_vertices() <= 250000) {
+    const ridges_baseline::Result r = ridges_baseline::crest_ridges(m);
+    t_ridges = r.seconds_fitting + r.seconds_ridges;
+  }
+  char ridges[32] = "-";
+  if(t_ridges >= 0) std::snprintf(ridges, sizeof ridges, "%.2f (%.1fx)", t_ridges, t_ridges / t_total);
+
   auto per_it = [&](double s) { return s / iterations; };
-  std::printf("%-22s %8zu %8zu | %6.3f %6.3f %6.3f | %7.3f (%5.3f %5.3f %5.3f %5.3f) | %6.3f | %7.2f | %7.2f %s | %6zu | %7.0f | %6.3f\n",
+  std::printf("%-22s %8zu %8zu | %6.3f %6.3f %6.3f | %7.3f (%5.3f %5.3f %5.3f %5.3f) | %6.3f | %7.2f | %7.2f %s | %6zu | %7.0f | %6.3f | %s\n",
               name.c_str(), std::size_t(m.number_of_vertices()), std::size_t(m.number_of_faces()), t_geometry, t_measure,
               t_setup, t_iteration, per_it(split.u_assembly), per_it(split.u_solve), per_it(split.z_assembly),
               per_it(split.z_solve), t_lines, t_total, t_total_1, same ? "same" : "DIFFERENT", out.size(),
-              rss_stages - rss0 > 0 ? rss_stages - rss0 : 0., t_sharp);
+              rss_stages - rss0 > 0 ? rss_stages - rss0 : 0., t_sharp, ridges);
   std::fflush(stdout);
 }
 
@@ -109,9 +120,9 @@ int main(int argc, char** argv)
     if(a == "--loop" && i + 1 < argc) loops = std::stoi(argv[++i]);
     else paths.push_back(a);
   }
-  std::printf("%-22s %8s %8s | %6s %6s %6s | %7s (%5s %5s %5s %5s) | %6s | %7s | %7s %-4s | %6s | %7s | %s\n", "mesh",
+  std::printf("%-22s %8s %8s | %6s %6s %6s | %7s (%5s %5s %5s %5s) | %6s | %7s | %7s %-4s | %6s | %7s | %s | %s\n", "mesh",
               "|V|", "|F|", "geom", "u0", "setup", "per-it", "u-asm", "u-sol", "z-asm", "z-sol", "lines", "total",
-              "1 thr", "", "#lines", "MB", "detect_sharp_edges s");
+              "1 thr", "", "#lines", "MB", "detect_sharp_edges s", "Ridges_3 s (ratio to total)");
   for(const std::string& path : paths) {
     Mesh m;
     if(!CGAL::IO::read_polygon_mesh(path, m) || !CGAL::is_triangle_mesh(m)) {
