@@ -185,6 +185,12 @@ TEST(Canyon, BlockKrylovSolvesEveryColumnToTheTolerance)
       EXPECT_LE(r, 1e-10 * b.col(c).norm() + 1e-300) << "column " << c << (symmetric ? " CG" : " BiCGSTAB");
     }
     EXPECT_EQ(x.col(1).cwiseAbs().maxCoeff(), 0.);
+    // A matrix not in compressed form gives the same operator.
+    Eigen::SparseMatrix<double> loose = a;
+    loose.uncompress();
+    FL::internal::Csr_matrix csr_loose;
+    csr_loose.assign(loose);
+    for(Eigen::Index i = 0; i < n; i += 997) EXPECT_EQ(csr_loose.row_times(i, x, 0), csr.row_times(i, x, 0));
     // Too few iterations: reported, not returned as converged.
     Eigen::MatrixXd y = Eigen::MatrixXd::Zero(n, 3);
     EXPECT_FALSE(symmetric ? krylov.conjugate_gradient(csr, b, y, 1e-14, 1) : krylov.bicgstab(csr, b, y, 1e-14, 1));

@@ -34,6 +34,12 @@ public:
   /// Takes the values of `a`; rebuilds the row structure only when the pattern changed.
   void assign(const Csc& a)
   {
+    if(!a.isCompressed()) { // the positions below index a compressed matrix
+      Csc compressed = a;
+      compressed.makeCompressed();
+      assign(compressed);
+      return;
+    }
     if(!same_pattern(a)) analyse(a);
     const double* v = a.valuePtr();
     for(std::size_t k = 0; k < value_.size(); ++k) value_[k] = v[csc_position_[k]];
@@ -60,15 +66,13 @@ public:
 private:
   bool same_pattern(const Csc& a) const
   {
-    return a.rows() == n_ && a.isCompressed() && Eigen::Index(csc_outer_.size()) == n_ + 1 &&
+    return a.rows() == n_ && Eigen::Index(csc_outer_.size()) == n_ + 1 &&
            std::equal(csc_outer_.begin(), csc_outer_.end(), a.outerIndexPtr()) &&
            std::equal(csc_inner_.begin(), csc_inner_.end(), a.innerIndexPtr());
   }
 
-  void analyse(const Csc& a0)
+  void analyse(const Csc& a)
   {
-    Csc a = a0;
-    a.makeCompressed();
     n_ = a.rows();
     const std::size_t nnz = std::size_t(a.nonZeros());
     csc_outer_.assign(a.outerIndexPtr(), a.outerIndexPtr() + n_ + 1);
