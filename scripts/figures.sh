@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Regenerates every figure of the manual (doc/Feature_lines/fig/*.svg) from the outputs of the
-# command-line tool and the colour_edges example, on CGAL's data set:
+# Regenerates every figure of the manual (doc/Feature_lines/fig/*.svg, and one POV-Ray render .png)
+# from the outputs of the command-line tool and the colour_edges example, on CGAL's data set:
 #
 #   bash scripts/figures.sh [BUILD_DIR]     (default build-figures; about a minute on 2 cores)
 #
@@ -66,4 +66,12 @@ draw fig5_7_bunny "$MESHES/bunny00.off" --loop 2 --beta 6 --saliency 15 --camera
 (cd "$WORK" && "$BIN/colour_edges" >/dev/null)
 draw colour_edges "$WORK/painted_sphere.ply" --measure lightness --camera 1.6,-2.4,1.6
 
-echo "figures: $(ls "$FIG"/*.svg | wc -l) SVGs in $FIG, $(du -ch "$FIG"/*.svg | tail -1 | cut -f1), $(( $(date +%s) - start )) s"
+# A shaded render (Debian's POV-Ray, headless): fandisk coloured by its canyon function z (orange = 0),
+# with the default run's lines as tubes.
+command -v povray >/dev/null || { apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq povray >/dev/null; }
+"$TOOL" "$MESHES/fandisk.off" -o "$WORK/canyon.polylines.txt" --canyon-out "$WORK/canyon.ply" --quiet
+python3 scripts/render_povray.py "$WORK/canyon.ply" "$WORK/canyon.polylines.txt" "$WORK/canyon.pov"
+povray -D +W800 +H600 +A0.3 +I"$WORK/canyon.pov" +O"$FIG/fandisk_canyon.png" >"$WORK/povray.log" 2>&1 ||
+  { cat "$WORK/povray.log" >&2; exit 1; }
+
+echo "figures: $(ls "$FIG"/*.svg | wc -l) SVGs and $(ls "$FIG"/*.png | wc -l) PNG in $FIG, $(du -ch "$FIG"/*.svg | tail -1 | cut -f1), $(( $(date +%s) - start )) s"
