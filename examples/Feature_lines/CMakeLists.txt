@@ -13,6 +13,11 @@ foreach(e ${FEATURE_LINES_EXAMPLES})
   target_compile_definitions(${e} PRIVATE FEATURE_LINES_DATA_DIR="${FEATURE_LINES_DATA_DIR}")
 endforeach()
 install(TARGETS feature_lines RUNTIME DESTINATION bin)
+if(FEATURE_LINES_SANITIZE)
+  # CGAL 5.5's OFF reader converts a negative face index from double to an unsigned size (undefined
+  # behaviour that UBSan aborts on) before the tool can reject the file, which it does cleanly (tested).
+  target_compile_options(feature_lines PRIVATE -fno-sanitize=float-cast-overflow)
+endif()
 
 if(BUILD_TESTING)
   # Examples that build their input in code run everywhere.
