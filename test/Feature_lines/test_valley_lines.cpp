@@ -8,6 +8,10 @@
 
 #include <gtest/gtest.h>
 
+#ifdef CGAL_LINKED_WITH_TBB
+#include <tbb/task_arena.h>
+#endif
+
 #include <functional>
 #include <iostream>
 #include <limits>
@@ -348,6 +352,26 @@ TEST(ValleyLines, SurfaceMeshAndPolyhedronAgree)
   EXPECT_EQ(lines.size(), plines.size());
   EXPECT_EQ(segments(lines), segments(plines));
 }
+
+#ifdef CGAL_LINKED_WITH_TBB
+TEST(ValleyLines, SameLinesWithOneAndSeveralThreads) // the fits run in parallel
+{
+  Mesh m = sphere(); // ~10K vertices, all in the ROI: several blocks of fits
+  const Curve c = small_circle();
+  for(bool snap : {true, false}) {
+    auto run = [&](int threads) {
+      std::vector<Polyline> lines;
+      tbb::task_arena(threads).execute([&] {
+        lines = valley_lines(m, c.distance, FL::parameters::roi_threshold(1.1).snap_to_vertices(snap), 0.03);
+      });
+      return lines;
+    };
+    const auto one = run(1);
+    EXPECT_FALSE(one.empty());
+    EXPECT_EQ(one, run(2)); // bit for bit
+  }
+}
+#endif
 
 // ---- degenerate input and bad parameters ----------------------------------------------------
 

@@ -10,24 +10,24 @@
 //   bridge_gaps, prune_spurs   connection of the dashed lines the literal tests give (DESIGN §4.8)
 //   chain_polylines, saliency  polylines split at junctions, closed loops, T(C) filter
 // All lengths are measured in mean edge lengths h, so results do not depend on the units.
+// Only the ROI is visited (Valley_roi): on a big mesh it is a few % of the vertices.
 
 #ifndef CGAL_FEATURE_LINES_INTERNAL_VALLEY_EXTRACTION_H
 #define CGAL_FEATURE_LINES_INTERNAL_VALLEY_EXTRACTION_H
 
 #include <CGAL/Feature_lines/internal/Discrete_geometry.h>
+#include <CGAL/Feature_lines/internal/parallel.h>
 
 #include <Eigen/Dense>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstdint>
 #include <map>
 #include <numeric>
 #include <stdexcept>
 #include <string>
 #include <tuple>
-#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -58,43 +58,6 @@ inline void check_valley_options(const Valley_options& o, const char* function)
   check(o.spur_length, "spur_length");
 }
 
-// ---- mesh topology --------------------------------------------------------------------
-
-struct Valley_topology
-{
-  std::vector<std::vector<std::size_t> > neighbours; // sorted 1-ring of each vertex
-  std::vector<std::array<std::size_t, 2> > edges;    // (i < j), sorted
-  std::unordered_map<std::uint64_t, std::size_t> edge_index;
-
-  std::uint64_t key(std::size_t i, std::size_t j) const
-  {
-    if(i > j) std::swap(i, j);
-    return (std::uint64_t(i) << 32) | std::uint64_t(j);
-  }
-  std::size_t edge(std::size_t i, std::size_t j) const { return edge_index.at(key(i, j)); }
-};
-
-template <class Geometry>
-Valley_topology valley_topology(const Geometry& g)
-{
-  Valley_topology t;
-  t.neighbours.resize(g.number_of_vertices());
-  for(const auto& f : g.faces)
-    for(int c = 0; c < 3; ++c) {
-      t.neighbours[f[c]].push_back(f[(c + 1) % 3]);
-      t.neighbours[f[c]].push_back(f[(c + 2) % 3]);
-    }
-  for(std::size_t i = 0; i < t.neighbours.size(); ++i) {
-    auto& n = t.neighbours[i];
-    std::sort(n.begin(), n.end());
-    n.erase(std::unique(n.begin(), n.end()), n.end());
-    for(std::size_t j : n)
-      if(i < j) t.edges.push_back({i, j}); // sorted by construction
-  }
-  for(std::size_t e = 0; e < t.edges.size(); ++e) t.edge_index[t.key(t.edges[e][0], t.edges[e][1])] = e;
-  return t;
-}
-
 // ---- (4.1)-(4.2): quadratic fit in the tangent frame ----------------------------------
 
 struct Valley_frame
@@ -107,12 +70,117 @@ struct Valley_frame
   Vec3 t1 = Vec3::Zero(), t2 = Vec3::Zero(); // the tangent frame {e1, e2} of the fit
 };
 
-inline std::vector<std::size_t> two_ring(const Valley_topology& t, std::size_t i)
+// ---- the ROI and its topology ----------------------------------------------------------
+
+struct Index_range
 {
+  const std::size_t *first, *last;
+  const std::size_t* begin() const { return first; }
+  const std::size_t* end() const { return last; }
+  std::size_t size() const { return std::size_t(last - first); }
+};
+
+// The ROI vertices with their sorted 1-rings (compressed rows) and fitted frames. Every stage
+// below works on these only, so that the cost follows the ROI, not the mesh; edges between ROI
+// vertices are indexed by their position in these rows.
+struct Valley_roi
+{
+  static constexpr std::size_t npos = std::size_t(-1);
+  std::vector<std::size_t> vertices;   // the ROI, ascending
+  std::vector<std::size_t> local;      // position in `vertices` of each mesh vertex, or npos
+  std::vector<std::size_t> ring_begin; // 1-ring of vertices[a]: ring[ring_begin[a] .. ring_begin[a + 1])
+  std::vector<std::size_t> ring;
+  std::vector<Valley_frame> frames;    // of each ROI vertex
+  Valley_frame none;                   // of the other vertices
+
+  bool contains(std::size_t i) const { return local[i] != npos; }
+  const Valley_frame& frame(std::size_t i) const { return contains(i) ? frames[local[i]] : none; }
+  Index_range neighbours(std::size_t i) const // i in the ROI
+  {
+    const std::size_t a = local[i];
+    return {ring.data() + ring_begin[a], ring.data() + ring_begin[a + 1]};
+  }
+  // Index of the edge (i, j) between two ROI vertices: where the larger one is in the ring of the smaller.
+  std::size_t edge(std::size_t i, std::size_t j) const
+  {
+    if(i > j) std::swap(i, j);
+    const Index_range r = neighbours(i);
+    return std::size_t(std::lower_bound(r.begin(), r.end(), j) - ring.data());
+  }
+  std::size_t number_of_edge_indices() const { return ring.size(); }
+  // f(e, i, j) on the edges (i < j) between ROI vertices, in lexicographic order (the order in
+  // which nodes and segments are made, so it fixes the output).
+  template <class F>
+  void for_each_edge(const F& f) const
+  {
+    for(std::size_t a = 0; a < vertices.size(); ++a)
+      for(std::size_t e = ring_begin[a]; e < ring_begin[a + 1]; ++e)
+        if(ring[e] > vertices[a] && contains(ring[e])) f(e, vertices[a], ring[e]);
+  }
+};
+
+// The sorted 1-ring of any mesh vertex, from the faces around it.
+template <class Geometry>
+void one_ring(const Geometry& g, std::size_t i, std::vector<std::size_t>& r)
+{
+  r.clear();
+  for(std::size_t f : g.vertex_faces[i])
+    for(int c = 0; c < 3; ++c)
+      if(g.faces[f][c] == i) {
+        r.push_back(g.faces[f][(c + 1) % 3]);
+        r.push_back(g.faces[f][(c + 2) % 3]);
+      }
+  std::sort(r.begin(), r.end());
+  r.erase(std::unique(r.begin(), r.end()), r.end());
+}
+
+template <class Geometry>
+Valley_roi valley_roi(const Geometry& g, const std::vector<double>& z, double roi_threshold)
+{
+  Valley_roi t;
+  t.local.assign(g.number_of_vertices(), Valley_roi::npos);
+  for(std::size_t i = 0; i < z.size(); ++i)
+    if(z[i] < roi_threshold) { // §4.4
+      t.local[i] = t.vertices.size();
+      t.vertices.push_back(i);
+    }
+  t.ring_begin.reserve(t.vertices.size() + 1);
+  t.ring_begin.push_back(0);
   std::vector<std::size_t> r;
-  for(std::size_t j : t.neighbours[i]) {
+  for(std::size_t i : t.vertices) {
+    one_ring(g, i, r);
+    t.ring.insert(t.ring.end(), r.begin(), r.end());
+    t.ring_begin.push_back(t.ring.size());
+  }
+  return t;
+}
+
+// The faces whose three corners pass `inside` (a test on ROI vertices), ascending.
+template <class Geometry, class Inside>
+std::vector<std::size_t> faces_inside(const Geometry& g, const Valley_roi& t, const Inside& inside)
+{
+  std::vector<std::size_t> faces;
+  auto in = [&](std::size_t i) { return t.contains(i) && inside(i); };
+  for(std::size_t i : t.vertices)
+    if(inside(i))
+      for(std::size_t f : g.vertex_faces[i]) {
+        const auto& c = g.faces[f];
+        if(i == (std::min)({c[0], c[1], c[2]}) && in(c[0]) && in(c[1]) && in(c[2])) faces.push_back(f);
+      }
+  std::sort(faces.begin(), faces.end());
+  faces.erase(std::unique(faces.begin(), faces.end()), faces.end());
+  return faces;
+}
+
+// 1-ring and 2-ring of ROI vertex i, sorted.
+template <class Geometry>
+std::vector<std::size_t> two_ring(const Geometry& g, const Valley_roi& t, std::size_t i)
+{
+  std::vector<std::size_t> r, rj;
+  for(std::size_t j : t.neighbours(i)) {
     r.push_back(j);
-    for(std::size_t k : t.neighbours[j]) if(k != i) r.push_back(k);
+    one_ring(g, j, rj); // j may be outside the ROI
+    for(std::size_t k : rj) if(k != i) r.push_back(k);
   }
   std::sort(r.begin(), r.end());
   r.erase(std::unique(r.begin(), r.end()), r.end());
@@ -120,19 +188,20 @@ inline std::vector<std::size_t> two_ring(const Valley_topology& t, std::size_t i
 }
 
 // Least squares (4.1) over `ring`; false if the 5x5 normal system is rank-deficient.
-template <class Geometry>
+template <class Geometry, class Ring>
 bool fit_quadratic(const Geometry& g, const std::vector<double>& z, std::size_t i,
-                   const std::vector<std::size_t>& ring, const Vec3& t1, const Vec3& t2,
+                   const Ring& ring, const Vec3& t1, const Vec3& t2,
                    double h, Eigen::Matrix<double, 5, 1>& a)
 {
   if(ring.size() < 5) return false;
   Eigen::MatrixXd m(ring.size(), 5);
   Eigen::VectorXd rhs(ring.size());
-  for(std::size_t r = 0; r < ring.size(); ++r) {
-    const Vec3 d = (g.points[ring[r]] - g.points[i]) / h; // ξ, η in mean edge lengths
+  Eigen::Index r = 0;
+  for(std::size_t j : ring) {
+    const Vec3 d = (g.points[j] - g.points[i]) / h; // ξ, η in mean edge lengths
     const double xi = d.dot(t1), eta = d.dot(t2);
-    m.row(Eigen::Index(r)) << xi * xi, 2 * xi * eta, eta * eta, xi, eta;
-    rhs[Eigen::Index(r)] = z[ring[r]] - z[i]; // z̄_j = z_j - z_i
+    m.row(r) << xi * xi, 2 * xi * eta, eta * eta, xi, eta;
+    rhs[r++] = z[j] - z[i]; // z̄_j = z_j - z_i
   }
   Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(m);
   qr.setThreshold(1e-8);
@@ -142,7 +211,7 @@ bool fit_quadratic(const Geometry& g, const std::vector<double>& z, std::size_t 
 }
 
 template <class Geometry>
-Valley_frame fit_valley_frame(const Geometry& g, const Valley_topology& t, const std::vector<double>& z,
+Valley_frame fit_valley_frame(const Geometry& g, const Valley_roi& t, const std::vector<double>& z,
                               std::size_t i, double h)
 {
   Valley_frame f;
@@ -153,8 +222,8 @@ Valley_frame fit_valley_frame(const Geometry& g, const Valley_topology& t, const
   f.t2 = n.cross(f.t1);
   Eigen::Matrix<double, 5, 1> a;
   // 1-ring first; the 2-ring where the 1-ring is too small or degenerate (DESIGN §4.9).
-  if(!fit_quadratic(g, z, i, t.neighbours[i], f.t1, f.t2, h, a) &&
-     !fit_quadratic(g, z, i, two_ring(t, i), f.t1, f.t2, h, a))
+  if(!fit_quadratic(g, z, i, t.neighbours(i), f.t1, f.t2, h, a) &&
+     !fit_quadratic(g, z, i, two_ring(g, t, i), f.t1, f.t2, h, a))
     return f;
   Eigen::Matrix2d A;
   A << a[0], a[1], a[1], a[2];
@@ -220,18 +289,18 @@ struct Valley_graph
 };
 
 template <class Geometry>
-std::size_t vertex_node(Valley_graph& vg, const Geometry& g, const std::vector<double>& z,
-                        const std::vector<Valley_frame>& fr, std::size_t i)
+std::size_t vertex_node(Valley_graph& vg, const Geometry& g, const Valley_roi& t, const std::vector<double>& z,
+                        std::size_t i)
 {
-  return vg.node({0, i, i}, {g.input_points[i], z[i], {i, i, i}, 1, fr[i].along});
+  return vg.node({0, i, i}, {g.input_points[i], z[i], {i, i, i}, 1, t.frame(i).along});
 }
 
 // (4.3)-(4.4) on edge (i, j), then the linear or nearest interpolation; returns the node or -1.
 template <class Geometry>
-long edge_valley_point(Valley_graph& vg, const Geometry& g, const std::vector<double>& z,
-                       const std::vector<Valley_frame>& fr, std::size_t i, std::size_t j, bool nearest)
+long edge_valley_point(Valley_graph& vg, const Geometry& g, const Valley_roi& t, const std::vector<double>& z,
+                       std::size_t i, std::size_t j, bool nearest)
 {
-  const Valley_frame &fi = fr[i], &fj = fr[j];
+  const Valley_frame &fi = t.frame(i), &fj = t.frame(j);
   if(!fi.valid || !fj.valid) return -1; // λ1 ≥ 0 (guarded) at both ends
   const double mi = fi.mu1;
   const double mj = fi.e1.dot(fj.e1) < 0 ? -fj.mu1 : fj.mu1;  // coherent ẽ1^j
@@ -240,23 +309,25 @@ long edge_valley_point(Valley_graph& vg, const Geometry& g, const std::vector<do
   if(mi * mj > 0) return -1;                                   // (4.3)
   if(mi * d.dot(fi.e1) > 0 || mj * (-d).dot(ej) > 0) return -1; // (4.4)
   const double wi = std::abs(mj), wj = std::abs(mi);          // weight of v_i is |μ1^j|
-  if(nearest) return long(vertex_node(vg, g, z, fr, std::abs(mi) < std::abs(mj) ? i : j));
+  if(nearest) return long(vertex_node(vg, g, t, z, std::abs(mi) < std::abs(mj) ? i : j));
   const double s = wi + wj > 0 ? wj / (wi + wj) : 0.5;         // position along [v_i, v_j]
-  if(s <= 0.) return long(vertex_node(vg, g, z, fr, i));
-  if(s >= 1.) return long(vertex_node(vg, g, z, fr, j));
+  if(s <= 0.) return long(vertex_node(vg, g, t, z, i));
+  if(s >= 1.) return long(vertex_node(vg, g, t, z, j));
   const Vec3 p = (1 - s) * g.input_points[i] + s * g.input_points[j];
   return long(vg.node({1, i, j}, {p, (1 - s) * z[i] + s * z[j], {i, j, j}, 2, fi.along}));
 }
 
 // Valley points on edges; two in a triangle are joined, three meet at the centroid (§4.3).
 template <class Geometry>
-void trace_edge_valleys(Valley_graph& vg, const Geometry& g, const Valley_topology& t,
-                        const std::vector<double>& z, const std::vector<Valley_frame>& fr, bool nearest)
+void trace_edge_valleys(Valley_graph& vg, const Geometry& g, const Valley_roi& t,
+                        const std::vector<double>& z, bool nearest)
 {
-  std::vector<long> edge_node(t.edges.size(), -1);
-  for(std::size_t e = 0; e < t.edges.size(); ++e)
-    edge_node[e] = edge_valley_point(vg, g, z, fr, t.edges[e][0], t.edges[e][1], nearest);
-  for(std::size_t f = 0; f < g.faces.size(); ++f) {
+  std::vector<long> edge_node(t.number_of_edge_indices(), -1);
+  t.for_each_edge([&](std::size_t e, std::size_t i, std::size_t j) {
+    edge_node[e] = edge_valley_point(vg, g, t, z, i, j, nearest);
+  });
+  // a face with two valley points on its edges has three valid corners
+  for(std::size_t f : faces_inside(g, t, [&](std::size_t i) { return t.frame(i).valid; })) {
     const auto& c = g.faces[f];
     std::vector<std::size_t> p;
     for(int k = 0; k < 3; ++k) {
@@ -314,10 +385,10 @@ bool is_valley_vertex(const Geometry& g, const std::vector<double>& z, const Val
   return hm || zp > z[i] + tie;            // on the border, strictly lower than the inside
 }
 
-inline bool is_ring_minimum(const Valley_topology& t, const std::vector<double>& z, std::size_t i)
+inline bool is_ring_minimum(const Valley_roi& t, const std::vector<double>& z, std::size_t i)
 {
   bool strict = false;
-  for(std::size_t j : t.neighbours[i]) {
+  for(std::size_t j : t.neighbours(i)) {
     if(z[j] < z[i]) return false;
     strict = strict || z[j] > z[i];
   }
@@ -338,31 +409,33 @@ inline double across_valley(const Vec3& unit_edge, const Valley_frame& fi, const
 // Vertex-based tracing: mesh edges between two valley vertices, running along the valley;
 // in a triangle whose three edges qualify, the edge most across the valley is dropped.
 template <class Geometry>
-void trace_vertex_valleys(Valley_graph& vg, const Geometry& g, const Valley_topology& t,
-                          const std::vector<double>& z, const std::vector<Valley_frame>& fr)
+void trace_vertex_valleys(Valley_graph& vg, const Geometry& g, const Valley_roi& t,
+                          const std::vector<double>& z)
 {
   const double max_across = 0.9; // the edge is more than ~26° away from the across direction
-  std::vector<char> valley(g.number_of_vertices(), 0);
-  for(std::size_t i = 0; i < valley.size(); ++i) {
+  std::vector<char> valley(t.vertices.size(), 0); // of each ROI vertex
+  for(std::size_t a = 0; a < t.vertices.size(); ++a) {
+    const std::size_t i = t.vertices[a];
     // a minimum over the whole 1-ring (where valleys cross, ẽ1 says nothing) is one too
-    valley[i] = fr[i].valid && (is_valley_vertex(g, z, fr[i], i) || is_ring_minimum(t, z, i));
-    if(valley[i]) vertex_node(vg, g, z, fr, i); // isolated valley vertices are kept for bridging
+    valley[a] = t.frames[a].valid && (is_valley_vertex(g, z, t.frames[a], i) || is_ring_minimum(t, z, i));
+    if(valley[a]) vertex_node(vg, g, t, z, i); // isolated valley vertices are kept for bridging
   }
-  std::vector<double> across(t.edges.size(), 2.);
-  for(std::size_t e = 0; e < t.edges.size(); ++e) {
-    const std::size_t i = t.edges[e][0], j = t.edges[e][1];
-    if(valley[i] && valley[j])
-      across[e] = across_valley((g.points[j] - g.points[i]).normalized(), fr[i], fr[j]);
-  }
-  for(const auto& c : g.faces) {
+  auto is_valley = [&](std::size_t i) { return bool(valley[t.local[i]]); };
+  std::vector<double> across(t.number_of_edge_indices(), 2.);
+  t.for_each_edge([&](std::size_t e, std::size_t i, std::size_t j) {
+    if(is_valley(i) && is_valley(j))
+      across[e] = across_valley((g.points[j] - g.points[i]).normalized(), t.frame(i), t.frame(j));
+  });
+  for(std::size_t f : faces_inside(g, t, is_valley)) { // only these can have three qualifying edges
+    const auto& c = g.faces[f];
     std::array<std::size_t, 3> e;
     for(int k = 0; k < 3; ++k) e[k] = t.edge(c[k], c[(k + 1) % 3]);
     if(across[e[0]] < max_across && across[e[1]] < max_across && across[e[2]] < max_across)
       across[*std::max_element(e.begin(), e.end(), [&](std::size_t a, std::size_t b) { return across[a] < across[b]; })] = 2.;
   }
-  for(std::size_t e = 0; e < t.edges.size(); ++e)
-    if(across[e] < max_across)
-      vg.add_segment(vertex_node(vg, g, z, fr, t.edges[e][0]), vertex_node(vg, g, z, fr, t.edges[e][1]));
+  t.for_each_edge([&](std::size_t e, std::size_t i, std::size_t j) {
+    if(across[e] < max_across) vg.add_segment(vertex_node(vg, g, t, z, i), vertex_node(vg, g, t, z, j));
+  });
 }
 
 // Whether b is reachable from a in at most `depth` segments without the segment (a, b).
@@ -491,8 +564,8 @@ inline bool continues_line(const Valley_graph& vg, std::size_t a, const Vec3& w)
 }
 
 // Nodes lying on ROI vertices at most `rings` rings away from the support of node `a`.
-inline std::vector<std::size_t> nodes_near(const Valley_graph& vg, const Valley_topology& t,
-                                    const std::vector<char>& roi, const std::vector<std::vector<std::size_t> >& nodes_at,
+inline std::vector<std::size_t> nodes_near(const Valley_graph& vg, const Valley_roi& t,
+                                    const std::vector<std::vector<std::size_t> >& nodes_at,
                                     std::size_t a, int rings)
 {
   std::vector<std::size_t> front(vg.nodes[a].support.begin(), vg.nodes[a].support.begin() + vg.nodes[a].support_size);
@@ -500,9 +573,9 @@ inline std::vector<std::size_t> nodes_near(const Valley_graph& vg, const Valley_
   for(int r = 0; r <= rings && !front.empty(); ++r) {
     std::vector<std::size_t> next;
     for(std::size_t v : front) {
-      near.insert(near.end(), nodes_at[v].begin(), nodes_at[v].end());
-      for(std::size_t w : t.neighbours[v])
-        if(roi[w] && std::find(visited.begin(), visited.end(), w) == visited.end()) { visited.push_back(w); next.push_back(w); }
+      near.insert(near.end(), nodes_at[t.local[v]].begin(), nodes_at[t.local[v]].end());
+      for(std::size_t w : t.neighbours(v))
+        if(t.contains(w) && std::find(visited.begin(), visited.end(), w) == visited.end()) { visited.push_back(w); next.push_back(w); }
     }
     front.swap(next);
   }
@@ -514,16 +587,14 @@ inline std::vector<std::size_t> nodes_near(const Valley_graph& vg, const Valley_
 // Joins line ends (free ends and isolated valley points) to a node ahead of them, across at
 // most `gap` mean edge lengths of ROI: first end to end (the shortest first), then end to a
 // line (a T-junction). Within one line only the closing of a long loop is allowed.
-template <class Geometry>
-void bridge_gaps(Valley_graph& vg, const Geometry& g, const Valley_topology& t, const std::vector<char>& roi,
-                 double gap, double h)
+inline void bridge_gaps(Valley_graph& vg, const Valley_roi& t, double gap, double h)
 {
   if(gap <= 0) return;
   const double max_dist = gap * h;
   const int rings = int(std::ceil(gap)) + 1;
-  std::vector<std::vector<std::size_t> > nodes_at(g.number_of_vertices());
-  for(std::size_t n = 0; n < vg.nodes.size(); ++n)
-    for(int k = 0; k < vg.nodes[n].support_size; ++k) nodes_at[vg.nodes[n].support[k]].push_back(n);
+  std::vector<std::vector<std::size_t> > nodes_at(t.vertices.size()); // of each ROI vertex
+  for(std::size_t n = 0; n < vg.nodes.size(); ++n) // the supports are ROI vertices
+    for(int k = 0; k < vg.nodes[n].support_size; ++k) nodes_at[t.local[vg.nodes[n].support[k]]].push_back(n);
   Union_find comp(vg.nodes.size());
   for(std::size_t a = 0; a < vg.nodes.size(); ++a) for(std::size_t b : vg.adjacency[a]) comp.unite(a, b);
 
@@ -532,7 +603,7 @@ void bridge_gaps(Valley_graph& vg, const Geometry& g, const Valley_topology& t, 
   std::map<std::size_t, std::vector<std::size_t> > near_end;
   for(std::size_t a = 0; a < vg.nodes.size(); ++a) {
     if(vg.degree(a) > 1) continue;
-    near_end[a] = nodes_near(vg, t, roi, nodes_at, a, rings);
+    near_end[a] = nodes_near(vg, t, nodes_at, a, rings);
     for(std::size_t b : near_end[a]) {
       const double dist = (vg.nodes[b].point - vg.nodes[a].point).norm();
       if(b == a || vg.has_segment(a, b) || dist == 0. || dist > max_dist) continue;
@@ -562,18 +633,18 @@ void bridge_gaps(Valley_graph& vg, const Geometry& g, const Valley_topology& t, 
 
 // Vertex tracing: two lines that pass through the two ends of one mesh edge touch (typically
 // where valleys cross without a valley point at the crossing); the shortest such edge joins them.
-inline void join_touching_lines(Valley_graph& vg, const Valley_topology& t)
+inline void join_touching_lines(Valley_graph& vg, const Valley_roi& t)
 {
   Union_find comp(vg.nodes.size());
   for(std::size_t a = 0; a < vg.nodes.size(); ++a) for(std::size_t b : vg.adjacency[a]) comp.unite(a, b);
   std::vector<std::pair<double, std::pair<std::size_t, std::size_t> > > links;
-  for(const auto& e : t.edges) {
-    const auto ia = vg.node_of_key.find({0, e[0], e[0]}), ib = vg.node_of_key.find({0, e[1], e[1]});
-    if(ia == vg.node_of_key.end() || ib == vg.node_of_key.end()) continue;
+  t.for_each_edge([&](std::size_t, std::size_t i, std::size_t j) {
+    const auto ia = vg.node_of_key.find({0, i, i}), ib = vg.node_of_key.find({0, j, j});
+    if(ia == vg.node_of_key.end() || ib == vg.node_of_key.end()) return;
     const std::size_t a = ia->second, b = ib->second;
     if(vg.degree(a) > 0 && vg.degree(b) > 0 && comp.find(a) != comp.find(b))
       links.push_back({(vg.nodes[a].point - vg.nodes[b].point).norm(), {a, b}});
-  }
+  });
   std::sort(links.begin(), links.end());
   for(const auto& l : links)
     if(comp.find(l.second.first) != comp.find(l.second.second)) {
@@ -651,21 +722,20 @@ std::vector<std::vector<Vec3> > extract_valley_polylines(const Discrete_geometry
   const double h_fit = g.mean_edge_length * g.scale; // the same length in g.points units
   if(g.faces.empty() || !(h > 0)) return lines;
 
-  const Valley_topology t = valley_topology(g);
-  std::vector<char> roi(g.number_of_vertices());
-  std::vector<Valley_frame> frames(g.number_of_vertices());
-  for(std::size_t i = 0; i < roi.size(); ++i) {
-    roi[i] = z[i] < o.roi_threshold; // §4.4
-    if(roi[i]) frames[i] = fit_valley_frame(g, t, z, i, h_fit);
-  }
+  Valley_roi t = valley_roi(g, z, o.roi_threshold);
+  t.frames.resize(t.vertices.size());
+  // each fit reads the mesh and writes its own frame: the same with any number of threads
+  parallel_for_each_index(std::ptrdiff_t(t.vertices.size()), [&](std::ptrdiff_t a) {
+    t.frames[std::size_t(a)] = fit_valley_frame(g, t, z, t.vertices[std::size_t(a)], h_fit);
+  });
 
   Valley_graph vg;
   if(o.snap_to_vertices) {
-    trace_vertex_valleys(vg, g, t, z, frames);
+    trace_vertex_valleys(vg, g, t, z);
     if(o.spur_length > 0) break_small_cycles(vg); // the spurs it leaves need pruning
-  } else trace_edge_valleys(vg, g, t, z, frames, o.nearest_interpolation);
+  } else trace_edge_valleys(vg, g, t, z, o.nearest_interpolation);
   prune_spurs(vg, o.spur_length, h); // first, so that spur ends attract no bridges
-  bridge_gaps(vg, g, t, roi, o.gap_bridging, h);
+  bridge_gaps(vg, t, o.gap_bridging, h);
   if(o.snap_to_vertices && o.gap_bridging > 0) join_touching_lines(vg, t);
   prune_spurs(vg, o.spur_length, h);
   contract_short_links(vg, o.spur_length, h);
