@@ -42,9 +42,9 @@ for m in mean gaussian; do
   draw "fig5_1_$m" "$MESHES/bull.off" --measure "$m"
 done
 
-# Fig. 5.2: contours (5.1) and suggestive-like lines (5.2) on the dinosaur, camera on its left side,
-# the paper's parameters (beta 0.3, roi 0.05, T 15).
-for m in contour view; do
+# Fig. 5.2: contours (ours, and the paper's band (5.1)) and suggestive-like lines (5.2) on the dinosaur,
+# camera on its left side, the paper's parameters (beta 0.3, roi 0.05, T 15).
+for m in contour contour-band view; do
   draw "fig5_2_$m" "$MESHES/dino.off" --measure "$m" --camera -10,0.7,1.5 --beta 0.3 --roi 0.05 --saliency 15
 done
 

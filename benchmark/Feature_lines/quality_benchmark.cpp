@@ -42,6 +42,7 @@ const double angles[] = {20., 30., 45., 60.};
 // Ridges_3 lines kept: strength >= fraction x the strongest line of the mesh (ridges_baseline.h).
 const double strength_fractions[] = {0., 0.05, 0.1, 0.2};
 std::map<std::string, double> knobs;
+bool with_ridges = true; // --no-ridges: skip the Ridges_3 rows (quicker comparisons of our settings)
 
 double knob(const std::string& key, double fallback) { return knobs.count(key) ? knobs[key] : fallback; }
 
@@ -55,6 +56,9 @@ quality::Polylines ours(const Mesh& m, With_measure with_measure)
   std::vector<std::vector<quality::Point> > lines;
   auto np = FL::parameters::beta(knob("beta", c.beta))
                 .alpha(knob("alpha", c.alpha))
+                .gamma(knob("gamma", c.gamma))
+                .epsilon(knob("epsilon", c.epsilon))
+                .time_step(knob("dt", c.time_step))
                 .number_of_iterations(unsigned(knob("iterations", 20)))
                 .roi_threshold(knob("roi", v.roi_threshold))
                 .saliency_threshold(knob("saliency", v.saliency_threshold))
@@ -124,7 +128,7 @@ void run_mesh(const std::string& name, const Mesh& clean)
     std::printf("%-16s %6zu %5.2f | %5.3f %5.3f %5.3f | %5.3f | %4zu/%-3zu %5.2f | sharp %2.0f: %5.3f | %6.2fs\n", name.c_str(),
                 std::size_t(num_vertices(clean)), sigma, s.precision, s.recall, s.f1, fine.f1, s.predicted_polylines,
                 truth.chains.size(), s.fragmentation, best_angle, best, secs);
-    const double ridges = ridges_row(noisy, t, pr, truth.chains.size());
+    const double ridges = with_ridges ? ridges_row(noisy, t, pr, truth.chains.size()) : 0.;
     auto& tt = totals[sigma];
     tt.ours += s.f1; tt.baseline += best; tt.ridges += ridges; tt.n++;
   }
@@ -270,7 +274,7 @@ void print_row(const std::string& name, const Mesh& m, const std::string& settin
 
 void run_contours_and_colour_edges(const std::string& bunny_path)
 {
-  std::printf("\nContours (Measure::CONTOUR, camera_position) and colour edges (Measure::LIGHTNESS, vertex_color_map),\n"
+  std::printf("\nContours (Measure::CONTOUR and CONTOUR_BAND, camera_position) and colour edges (Measure::LIGHTNESS, vertex_color_map),\n"
               "default parameters; chamfer in %% of the bbox diagonal; no crease baselines apply\n");
   std::printf("%-16s %6s %-40s | %5s %5s %5s | %5s | %7s | %8s %5s | %7s\n", "case", "|V|", "setting", "P", "R", "F1",
               "F1.5%", "chamfer", "lines/GT", "frag", "time");
@@ -280,30 +284,34 @@ void run_contours_and_colour_edges(const std::string& bunny_path)
     return std::make_pair(p, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   };
 
-  // (1) Contours for a perspective camera.
-  {
-    const Mesh m = test_meshes::to_mesh<Mesh>(test_meshes::icosphere(5));
+  // (1) Contours for a perspective camera: CONTOUR against the contour generator, then the paper's (5.1)
+  // (CONTOUR_BAND) against it and, as a diagnostic, against the borders of its band.
+  auto contour_rows = [&](const std::string& name, const Mesh& m, const std::string& setting, const quality::Point& cam,
+                          const quality::Polylines& truth, const quality::Polylines& band) {
+    auto run = [&](FL::Measure measure) {
+      return timed([&] { return ours(m, [&](const auto& np) { return np.measure(measure).camera_position(cam); }); });
+    };
+    const auto [pred, secs] = run(FL::Measure::CONTOUR);
+    print_row(name, m, setting, pred, truth, secs);
+    const auto [pred_band, secs_band] = run(FL::Measure::CONTOUR_BAND);
+    print_row("", m, "", pred_band, truth, 0., "CONTOUR_BAND (5.1), vs the contour");
+    print_row("", m, "", pred_band, band, 0., "CONTOUR_BAND vs band edges |n.v| = .383");
+  };
+  for(auto [level, sigma] : {std::make_pair(3, 0.), std::make_pair(5, 0.), std::make_pair(5, 0.2)}) {
+    Mesh m = test_meshes::to_mesh<Mesh>(test_meshes::icosphere(level));
+    if(sigma > 0) quality::add_gaussian_noise(m, sigma, 1);
     const quality::Point cam(0., -3.2, 2.4), o(0., 0., 0.);  // 4 radii from the centre
-    const quality::Polylines truth{sphere_view_circle(o, 1., cam, 0.)};
-    const quality::Polylines band{sphere_view_circle(o, 1., cam, contour_delta), sphere_view_circle(o, 1., cam, -contour_delta)};
-    const auto [pred, secs] = timed([&] {
-      return ours(m, [&](const auto& np) { return np.measure(FL::Measure::CONTOUR).camera_position(cam); });
-    });
-    print_row("sphere contour", m, "icosphere 5, camera (0,-3.2,2.4)", pred, truth, secs);
-    print_row("", m, "", pred, band, 0., "vs band edges |n.v| = .383 (diag.)");
+    const std::string noise = sigma > 0 ? ", noise .2" : "";
+    contour_rows("sphere contour", m, "icosphere " + std::to_string(level) + noise + ", camera (0,-3.2,2.4)", cam,
+                 {sphere_view_circle(o, 1., cam, 0.)},
+                 {sphere_view_circle(o, 1., cam, contour_delta), sphere_view_circle(o, 1., cam, -contour_delta)});
   }
   {
     const double R = 1., r = 0.4;
     const Mesh m = test_meshes::to_mesh<Mesh>(test_meshes::torus(192, 96, R, r));
     const quality::Point cam(0.5, -3., 2.);
-    const quality::Polylines truth = torus_view_curves(R, r, cam, 0.);
-    const quality::Polylines band = concatenate(torus_view_curves(R, r, cam, contour_delta),
-                                                torus_view_curves(R, r, cam, -contour_delta));
-    const auto [pred, secs] = timed([&] {
-      return ours(m, [&](const auto& np) { return np.measure(FL::Measure::CONTOUR).camera_position(cam); });
-    });
-    print_row("torus contour", m, "192x96, R 1 r .4, camera (.5,-3,2)", pred, truth, secs);
-    print_row("", m, "", pred, band, 0., "vs band edges |n.v| = .383 (diag.)");
+    contour_rows("torus contour", m, "192x96, R 1 r .4, camera (.5,-3,2)", cam, torus_view_curves(R, r, cam, 0.),
+                 concatenate(torus_view_curves(R, r, cam, contour_delta), torus_view_curves(R, r, cam, -contour_delta)));
   }
 
   // (2) Painted colour boundaries: red (L* 53.2) against white (L* 100).
@@ -358,6 +366,7 @@ int main(int argc, char** argv)
     if(a == "--no-contours-colours") { contours_colours = 0; continue; }
     if(a == "--contours-colours-only") { contours_colours = 1; creases = false; continue; }
     if(a.rfind("--bunny=", 0) == 0) { bunny = a.substr(8); continue; }
+    if(a == "--no-ridges") { with_ridges = false; continue; }
     const std::size_t eq = a.find('=');
     if(eq != std::string::npos) knobs[a.substr(0, eq)] = std::stod(a.substr(eq + 1));
     else paths.push_back(a);

@@ -59,7 +59,8 @@ int main(int argc, char* argv[])
   const K::Point_3 camera = (argc == 5) ? K::Point_3(std::atof(argv[2]), std::atof(argv[3]), std::atof(argv[4]))
                                         : camera_in_front(mesh);
 
-  // Contours: u0 is 1 where the surface is seen at a grazing angle (|n.v| < contour_threshold), 0 elsewhere.
+  // Contours: u0 is 1 on the vertices facing the camera, 0 on the others, so its jump is the contour
+  // generator n.v = 0 (Measure::CONTOUR_BAND is the paper's (5.1), whose lines border the grazing band).
   std::vector<Polyline> contours;
   FL::detect_feature_lines(mesh, std::back_inserter(contours),
                            FL::parameters::measure(FL::Measure::CONTOUR).camera_position(camera));

@@ -1,6 +1,6 @@
 // feature_lines: the command-line tool of the package.
 //
-//   feature_lines INPUT [-o OUT.polylines.txt] [--measure normals|mean|gaussian|contour|view|lightness|scalar:NAME]
+//   feature_lines INPUT [-o OUT.polylines.txt] [--measure normals|mean|gaussian|contour|contour-band|view|lightness|scalar:NAME]
 //                 [--camera X,Y,Z] [--alpha A] [--beta B] [--gamma G] [--epsilon E] [--time-step T]
 //                 [--iterations N] [--roi R] [--saliency S] [--refinement F] [--canyon-out MESH.ply]
 //                 [--svg OUT.svg] [--svg-style shaded|outline|none] [--up X,Y,Z] [--loop N] [--quiet]
@@ -41,7 +41,7 @@ namespace {
 struct Usage_error : std::runtime_error { using std::runtime_error::runtime_error; };
 
 const char* usage =
-    "usage: feature_lines INPUT [-o OUT.polylines.txt] [--measure mean|gaussian|contour|view|lightness|scalar:NAME]\n"
+    "usage: feature_lines INPUT [-o OUT.polylines.txt] [--measure normals|mean|gaussian|contour|contour-band|view|lightness|scalar:NAME]\n"
     "                     [--camera X,Y,Z] [--alpha A] [--beta B] [--gamma G] [--epsilon E] [--time-step T]\n"
     "                     [--iterations N] [--roi R] [--saliency S] [--refinement F] [--canyon-out MESH.ply]\n"
     "                     [--svg OUT.svg] [--svg-style shaded|outline|none] [--up X,Y,Z] [--loop N] [--quiet]\n"
@@ -123,7 +123,7 @@ Options parse(int argc, char** argv)
     if(!(n >= 0 && n <= 6 && n == std::floor(n))) throw Usage_error("--loop expects an integer from 0 to 6");
   }
   const std::string m = o.measure;
-  if(m != "normals" && m != "mean" && m != "gaussian" && m != "contour" && m != "view" && m != "lightness" && m.rfind("scalar:", 0) != 0)
+  if(m != "normals" && m != "mean" && m != "gaussian" && m != "contour" && m != "contour-band" && m != "view" && m != "lightness" && m.rfind("scalar:", 0) != 0)
     throw Usage_error("unknown measure '" + m + "'");
   if(o.output.empty()) {
     std::string stem = o.input.substr(o.input.find_last_of("/\\") + 1);
@@ -182,6 +182,7 @@ std::vector<std::vector<K::Point_3> > detect(const Mesh& mesh, const Options& o,
   }
   const std::map<std::string, FL::Measure> measures = {{"normals", FL::Measure::NORMALS}, {"mean", FL::Measure::MEAN_CURVATURE},
       {"gaussian", FL::Measure::GAUSSIAN_CURVATURE}, {"contour", FL::Measure::CONTOUR},
+      {"contour-band", FL::Measure::CONTOUR_BAND},
       {"view", FL::Measure::VIEW_ALIGNMENT}, {"lightness", FL::Measure::LIGHTNESS}};
   const FL::Measure m = measures.at(o.measure);
   if(m == FL::Measure::LIGHTNESS) {

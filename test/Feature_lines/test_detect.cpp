@@ -119,22 +119,70 @@ TEST(Detect, PaintedCapLightnessGivesTheCapBoundary)
   EXPECT_GT(covered, 0.9 * 2 * CGAL_PI * std::sqrt(0.75));
 }
 
+// Distance of p to the contour generator of the unit sphere for a camera at (0, 0, d): the circle z = 1/d.
+double distance_to_sphere_contour(const K::Point_3& p, double d)
+{
+  const double r = std::sqrt(1. - 1. / (d * d));
+  return std::hypot(std::hypot(p.x(), p.y()) - r, p.z() - 1. / d);
+}
+
+double view_alignment(const K::Point_3& p, const K::Point_3& camera)
+{
+  return (p - CGAL::ORIGIN) * (camera - p) / std::sqrt(CGAL::squared_distance(p, camera));
+}
+
 TEST(Detect, ContourOfASphereForACamera)
 {
-  Mesh m = test_meshes::to_mesh<Mesh>(test_meshes::icosphere(5));
   const double d = 4.; // camera on the z axis: the contour generator is the circle z = 1/d
-  const double delta = 0.15;
-  const Lines lines = detect(m, FL::parameters::measure(FL::Measure::CONTOUR)
-                                    .camera_position(K::Point_3(0, 0, d))
-                                    .contour_threshold(delta));
-  ASSERT_FALSE(lines.empty());
-  // (5.1) flags the band |n·v̂| < δ; its lines lie within the band around the true contour.
-  const double band = std::asin(delta) + 0.05;
+  const double circumference = 2 * CGAL_PI * std::sqrt(1. - 1. / (d * d));
+  for(int level : {3, 5}) {
+    Mesh m = test_meshes::to_mesh<Mesh>(test_meshes::icosphere(level));
+    const double h = FL::internal::Discrete_geometry<Mesh>(m, get(CGAL::vertex_point, m)).mean_edge_length;
+    const Lines lines = detect(m, FL::parameters::measure(FL::Measure::CONTOUR).camera_position(K::Point_3(0, 0, d)));
+    ASSERT_FALSE(lines.empty()) << "level " << level;
+    for(const auto& l : lines)
+      for(const auto& p : l) EXPECT_LT(distance_to_sphere_contour(p, d), 0.5 * h) << "level " << level << ": " << p;
+    // The whole circle, once (a line zigzagging across the faces is a little longer).
+    EXPECT_GT(quality::total_length(lines), 0.97 * circumference) << "level " << level;
+    EXPECT_LT(quality::total_length(lines), 1.15 * circumference) << "level " << level;
+  }
+}
+
+TEST(Detect, ContourUnderVertexNoise)
+{
+  const double d = 4.;
+  Mesh m = test_meshes::to_mesh<Mesh>(test_meshes::icosphere(4));
+  const double h = FL::internal::Discrete_geometry<Mesh>(m, get(CGAL::vertex_point, m)).mean_edge_length;
+  quality::add_gaussian_noise(m, 0.2, 3);
+  const Lines lines = detect(m, FL::parameters::measure(FL::Measure::CONTOUR).camera_position(K::Point_3(0, 0, d)));
+  std::size_t near = 0, all = 0;
   for(const auto& l : lines)
     for(const auto& p : l) {
-      const double n_dot_v = (p - CGAL::ORIGIN) * (K::Point_3(0, 0, d) - p) / std::sqrt(CGAL::squared_distance(p, K::Point_3(0, 0, d)));
-      EXPECT_LT(std::abs(n_dot_v), std::sin(band)) << p;
+      ++all;
+      if(distance_to_sphere_contour(p, d) < h) ++near;
     }
+  ASSERT_GT(all, 0u);
+  EXPECT_GT(double(near), 0.9 * double(all));
+  EXPECT_LE(lines.size(), 3u);
+}
+
+TEST(Detect, ContourBandLinesAreTheBordersOfTheGrazingBand)
+{
+  Mesh m = test_meshes::to_mesh<Mesh>(test_meshes::icosphere(5));
+  const K::Point_3 camera(0, 0, 4.);
+  const double delta = 0.3;
+  const Lines lines = detect(m, FL::parameters::measure(FL::Measure::CONTOUR_BAND).camera_position(camera)
+                                    .contour_threshold(delta));
+  ASSERT_GE(lines.size(), 2u);
+  // (5.1) flags the band |n·v̂| < δ: its jumps, so its lines, are the curves |n·v̂| = δ, not the contour.
+  bool front = false, back = false;
+  for(const auto& l : lines)
+    for(const auto& p : l) {
+      const double a = view_alignment(p, camera);
+      EXPECT_NEAR(std::abs(a), delta, 0.05) << p;
+      (a > 0 ? front : back) = true;
+    }
+  EXPECT_TRUE(front && back);
 }
 
 TEST(Detect, SaliencyFilterIsMonotone)
@@ -245,6 +293,12 @@ TEST(Tool, RoundTripsItsOutputAndFailsCleanly)
   EXPECT_NE(std::system((tool + " " + dir + "fl_cube.off --beta nope -o " + bad_out + " 2>/dev/null").c_str()), 0);
   EXPECT_NE(std::system((tool + " " + dir + "fl_cube.off --alpha -1 -o " + bad_out + " --quiet 2>/dev/null").c_str()), 0);
   EXPECT_NE(std::system((tool + " " + dir + "fl_cube.off --measure contourz -o " + bad_out + " 2>/dev/null").c_str()), 0);
+  for(const std::string measure : {"contour", "contour-band"}) {
+    const std::string view_out = dir + "fl_cube_" + measure + ".polylines.txt";
+    EXPECT_EQ(std::system((tool + " " + dir + "fl_cube.off --measure " + measure + " --camera 5,4,3 -o " + view_out + " --quiet").c_str()), 0);
+    std::vector<std::vector<K::Point_3> > view_lines;
+    EXPECT_TRUE(FL::IO::read_polylines(view_out, view_lines)) << measure;
+  }
   std::ifstream probe(bad_out);
   EXPECT_FALSE(probe.good());
 }

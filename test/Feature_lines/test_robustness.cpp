@@ -426,10 +426,11 @@ TEST(BadParameters, OutOfRangeValuesThroughTheWholePipeline)
   }
   expect_invalid_argument([&] { detect(m, FL::parameters::refinement(infinity)); }, "refinement");
   expect_invalid_argument([&] { detect(m, FL::parameters::convergence_tolerance(not_a_number)); }, "convergence_tolerance");
-  for(double bad : {0., -0.5, 1.5, not_a_number})
-    expect_invalid_argument([&] { detect(m, FL::parameters::measure(FL::Measure::CONTOUR)
-                                               .camera_position(Point(0, 0, 5)).contour_threshold(bad)); }, "contour_threshold");
-  for(auto measure : {FL::Measure::CONTOUR, FL::Measure::VIEW_ALIGNMENT})
+  for(auto measure : {FL::Measure::CONTOUR, FL::Measure::CONTOUR_BAND})
+    for(double bad : {0., -0.5, 1.5, not_a_number})
+      expect_invalid_argument([&] { detect(m, FL::parameters::measure(measure)
+                                                 .camera_position(Point(0, 0, 5)).contour_threshold(bad)); }, "contour_threshold");
+  for(auto measure : {FL::Measure::CONTOUR, FL::Measure::CONTOUR_BAND, FL::Measure::VIEW_ALIGNMENT})
     for(double bad : {not_a_number, infinity})
       expect_invalid_argument([&] { detect(m, FL::parameters::measure(measure).camera_position(Point(0, bad, 5))); },
                               "camera_position");
@@ -442,7 +443,7 @@ TEST(BadParameters, EdgeCasesThatAreValid)
   EXPECT_TRUE(detect(m, FL::parameters::number_of_iterations(0)).empty());
   // A camera on a vertex: that vertex has no view direction and gets 0.
   const Point on_vertex = m.point(*m.vertices().begin());
-  for(auto measure : {FL::Measure::CONTOUR, FL::Measure::VIEW_ALIGNMENT})
+  for(auto measure : {FL::Measure::CONTOUR, FL::Measure::CONTOUR_BAND, FL::Measure::VIEW_ALIGNMENT})
     expect_valid_lines(m, detect(m, FL::parameters::measure(measure).camera_position(on_vertex)), "camera on a vertex");
   // Huge but finite parameters.
   expect_valid_lines(m, detect(m, FL::parameters::alpha(1e6).beta(1e6).time_step(1e3)), "huge parameters");

@@ -48,13 +48,15 @@ namespace Feature_lines {
  *   \cgalParamNBegin{vertex_measure_map} \cgalParamDescription{a user measure u0: scalar, or vector valued (k channels, one z)}
  *     \cgalParamType{a `ReadablePropertyMap` from vertices to a floating-point type, a `Vector_3` or `std::array<FT,k>`}
  *     \cgalParamDefault{none: the built-in `measure` is used} \cgalParamNEnd
- *   \cgalParamNBegin{camera_position} \cgalParamDescription{the perspective camera of `Measure::CONTOUR` and `Measure::VIEW_ALIGNMENT`}
+ *   \cgalParamNBegin{camera_position} \cgalParamDescription{the perspective camera of `Measure::CONTOUR`, `Measure::CONTOUR_BAND` and `Measure::VIEW_ALIGNMENT`}
  *     \cgalParamType{`GT::Point_3`} \cgalParamDefault{none (required by those measures)} \cgalParamNEnd
+ *   \cgalParamNBegin{contour_threshold} \cgalParamDescription{\f$\delta\f$ of (5.1), for `Measure::CONTOUR_BAND`}
+ *     \cgalParamType{`double` in (0, 1]} \cgalParamDefault{\f$\cos(3\pi/8)\f$} \cgalParamNEnd
  *   \cgalParamNBegin{vertex_color_map} \cgalParamDescription{per-vertex sRGB colours for `Measure::LIGHTNESS`}
  *     \cgalParamType{a `ReadablePropertyMap` to `CGAL::IO::Color` or an array of three 0..255 channels} \cgalParamNEnd
  *   \cgalParamNBegin{measure_scale} \cgalParamDescription{factor applied to u0 (see `compute_canyon_function()`)}
  *     \cgalParamDefault{per measure: 0.5/`edge_length_unit` for normals, 1 for mean curvature, `edge_length_unit` for Gaussian curvature, 1/`edge_length_unit`
- *     for contour and view alignment, 1/(25 `edge_length_unit`) for lightness (a jump of 25 L* acts like a 1 rad crease),
+ *     for the contour measures and view alignment, 1/(25 `edge_length_unit`) for lightness (a jump of 25 L* acts like a 1 rad crease),
  *     1 for a user map} \cgalParamNEnd
  *   \cgalParamNBegin{refinement} \cgalParamDescription{the mesh is split by midpoint subdivision (the surface is
  *     unchanged) until its mean edge length is at most this fraction of the bounding-box diagonal, or it would exceed

@@ -8,6 +8,7 @@
 
 #include <CGAL/Feature_lines/internal/Discrete_geometry.h>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -15,17 +16,59 @@ namespace CGAL {
 namespace Feature_lines {
 namespace internal {
 
-/// Unit view direction v̂ = (c - p)/|c - p| at each vertex, for a camera at `camera`
-/// (in input coordinates); 0 where the camera sits on the vertex.
+/// n·v̂ with v̂ = (c - p)/|c - p| the unit view direction at each vertex, for a camera at `camera` (in
+/// input coordinates) and the given unit vertex normals; 0 where the camera sits on the vertex.
 template <class Geometry>
-std::vector<double> view_alignment(const Geometry& g, const Vec3& camera)
+std::vector<double> view_alignment(const Geometry& g, const Vec3& camera, const std::vector<Vec3>& normals)
 {
   std::vector<double> a(g.number_of_vertices(), 0.);
   for(std::size_t i = 0; i < a.size(); ++i) {
     const Vec3 v = camera - g.input_points[i];
     const double l = v.norm();
-    a[i] = l > 0 ? g.vertex_normal[i].dot(v) / l : 0.;
+    a[i] = l > 0 ? normals[i].dot(v) / l : 0.;
   }
+  return a;
+}
+
+/// (5.2) with the mesh's vertex normals.
+template <class Geometry>
+std::vector<double> view_alignment(const Geometry& g, const Vec3& camera)
+{
+  return view_alignment(g, camera, g.vertex_normal);
+}
+
+/// The vertex normals after `passes` passes of averaging: each vertex takes the area-weighted sum of the
+/// mean normal of its faces, normalized (kept where that sum vanishes). Vertex noise of σ edge lengths
+/// tilts a normal by about σ radians; six passes spread the average over roughly six rings.
+template <class Geometry>
+std::vector<Vec3> smoothed_vertex_normals(const Geometry& g, int passes)
+{
+  std::vector<Vec3> n = g.vertex_normal;
+  std::vector<Vec3> sum(n.size());
+  for(int pass = 0; pass < passes; ++pass) {
+    std::fill(sum.begin(), sum.end(), Vec3::Zero());
+    for(std::size_t f = 0; f < g.faces.size(); ++f) {
+      const auto& t = g.faces[f];
+      const Vec3 face_mean = g.face_area[f] * (n[t[0]] + n[t[1]] + n[t[2]]);
+      for(std::size_t k = 0; k < 3; ++k) sum[t[k]] += face_mean;
+    }
+    for(std::size_t i = 0; i < n.size(); ++i) {
+      const double l = sum[i].norm();
+      if(l > 0 && std::isfinite(l)) n[i] = sum[i] / l;
+    }
+  }
+  return n;
+}
+
+/// Averaging passes on the normals of `Measure::CONTOUR`: measured on the quality benchmark (sphere with
+/// vertex noise of 0.2 edge lengths: F1 .50 without, .96 with 6 passes; clean sphere and torus unchanged
+/// at τ = 1%).
+constexpr int contour_normal_smoothing_passes = 6;
+
+/// (5.1) from the view alignment `a` = n·v̂: 1 where |a| < delta, 0 elsewhere.
+inline std::vector<double> grazing_band(std::vector<double> a, double delta)
+{
+  for(double& x : a) x = std::abs(x) < delta ? 1. : 0.;
   return a;
 }
 
@@ -33,9 +76,31 @@ std::vector<double> view_alignment(const Geometry& g, const Vec3& camera)
 template <class Geometry>
 std::vector<double> contour_intensity(const Geometry& g, const Vec3& camera, double delta)
 {
-  std::vector<double> c = view_alignment(g, camera);
-  for(double& x : c) x = std::abs(x) < delta ? 1. : 0.;
-  return c;
+  return grazing_band(view_alignment(g, camera), delta);
+}
+
+/// The contour generator n·v̂ = 0 as the jump of u0, from the view alignment `a` = n·v̂ on the vertices of
+/// `g`: 0 on back-facing vertices, 1 on front-facing ones, with a linear ramp across the zero of about one
+/// edge (half width w = half the median change of n·v̂ along the face edges where it changes sign). The
+/// ramp puts the jump, and so the valley of z, where n·v̂ vanishes rather than at edge midpoints; being
+/// measured on the mesh, it needs no scale.
+template <class Geometry>
+std::vector<double> front_facing_ramp(const Geometry& g, std::vector<double> a)
+{
+  std::vector<double> crossing_steps;
+  for(const auto& f : g.faces)
+    for(int k = 0; k < 3; ++k) {
+      const double x = a[f[k]], y = a[f[(k + 1) % 3]];
+      if((x > 0) != (y > 0)) crossing_steps.push_back(std::abs(x - y));
+    }
+  double w = 0.;
+  if(!crossing_steps.empty()) {
+    auto median = crossing_steps.begin() + std::ptrdiff_t(crossing_steps.size() / 2);
+    std::nth_element(crossing_steps.begin(), median, crossing_steps.end());
+    w = 0.5 * *median;
+  }
+  for(double& x : a) x = w > 0 ? std::clamp(0.5 + x / (2. * w), 0., 1.) : (x > 0 ? 1. : 0.);
+  return a;
 }
 
 /// CIE L* (D65, 0..100) of an sRGB colour with channels in [0, 1].

@@ -21,10 +21,11 @@ namespace Feature_lines {
 enum class Measure {
   MEAN_CURVATURE,     ///< (3.7), the paper's default, for creases, ridges and valleys
   GAUSSIAN_CURVATURE, ///< angle defect over mixed area
-  CONTOUR,            ///< contour intensity (5.1) for `camera_position`
+  CONTOUR,            ///< the contour generator n·v̂ = 0 for `camera_position`: front-facing indicator (with a one-edge ramp)
   VIEW_ALIGNMENT,     ///< n·v̂ (5.2) for `camera_position`: suggestive-like lines
   LIGHTNESS,          ///< CIE L* of the `vertex_color_map`: colour edges
-  NORMALS             ///< the unit vertex normals as a 3-channel measure (Ambrosio–Tortorelli on the normal field): creases, robust to noise
+  NORMALS,            ///< the unit vertex normals as a 3-channel measure (Ambrosio–Tortorelli on the normal field): creases, robust to noise
+  CONTOUR_BAND        ///< the paper's contour intensity (5.1) for `camera_position`: lines on the two borders of the band |n·v̂| < δ
 };
 
 namespace internal {
@@ -74,6 +75,15 @@ Pipeline_measure pipeline_measure(const Geometry& g, const InputGeometry& input,
   auto on_g = [&](const Eigen::MatrixXd& at_input) {
     return refinement ? g.rows_from_mesh_order(refinement->interpolate(at_input)) : at_input;
   };
+  // n·v̂ on the input's vertices (with its vertex normals smoothed by `passes` averaging passes),
+  // interpolated: the refined mesh's own normals are those of the flat input faces, which would make the
+  // zero set of n·v̂ follow the input's edges.
+  auto view_alignment_on_g = [&](const char* measure, int passes) {
+    const std::vector<double> a = view_alignment(input, camera_from_parameters(np, measure),
+                                                 smoothed_vertex_normals(input, passes));
+    const Eigen::MatrixXd at_g = on_g(Eigen::Map<const Eigen::VectorXd>(a.data(), Eigen::Index(a.size())));
+    return std::vector<double>(at_g.data(), at_g.data() + at_g.size());
+  };
   if constexpr(!parameters::is_default_parameter<NP, internal_np::vertex_measure_map_t>::value) {
     const double s = measure_scale(np, 1.);
     return {on_g(read_measure(input, parameters::get_parameter(np, internal_np::vertex_measure_map), s)), s};
@@ -91,11 +101,17 @@ Pipeline_measure pipeline_measure(const Geometry& g, const InputGeometry& input,
       case Measure::MEAN_CURVATURE: v = g.mean_curvature(); break;
       case Measure::GAUSSIAN_CURVATURE: v = g.gaussian_curvature(); s = h; break;
       case Measure::CONTOUR: {
-        v = contour_intensity(g, camera_from_parameters(np, "contour"), contour_threshold(np, "detect_feature_lines"));
+        contour_threshold(np, "detect_feature_lines"); // unused here, but a wrong value is still an error
+        v = front_facing_ramp(g, view_alignment_on_g("contour", contour_normal_smoothing_passes));
         s = 1. / h;
         break;
       }
-      case Measure::VIEW_ALIGNMENT: v = view_alignment(g, camera_from_parameters(np, "view alignment")); s = 1. / h; break;
+      case Measure::CONTOUR_BAND: {
+        v = grazing_band(view_alignment_on_g("contour band", 0), contour_threshold(np, "detect_feature_lines"));
+        s = 1. / h;
+        break;
+      }
+      case Measure::VIEW_ALIGNMENT: v = view_alignment_on_g("view alignment", 0); s = 1. / h; break;
       case Measure::LIGHTNESS: {
         const std::vector<double> l = lightness_from_parameters(input, np);
         const Eigen::MatrixXd at_g = on_g(Eigen::Map<const Eigen::VectorXd>(l.data(), Eigen::Index(l.size())));
