@@ -11,6 +11,7 @@
 #include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
 
 #include <algorithm>
+#include <cstring>
 #include <gtest/gtest.h>
 
 #include "test_meshes.h"
@@ -137,7 +138,7 @@ TEST(Gradient, OfLinearFunctionIsExactOnEveryFace)
   std::vector<double> f;
   for(const Vec3& p : g.points) f.push_back(a.dot(p) + 5.);
   for(std::size_t t = 0; t < g.number_of_faces(); ++t) {
-    const Vec3 n = g.face_normal[t];
+    const Vec3 n = g.face_normal(t);
     const Vec3 expected = a - a.dot(n) * n; // tangential part of the ambient gradient
     EXPECT_LT((g.face_gradient(t, f) - expected).norm(), 1e-12);
   }
@@ -147,6 +148,41 @@ TEST(Gradient, OfLinearFunctionIsExactOnEveryFace)
   std::vector<double> fp;
   for(const Vec3& p : gp.points) fp.push_back(a.dot(p));
   for(const Vec3& grad : gp.vertex_gradients(fp)) EXPECT_LT((grad - Vec3(a.x(), a.y(), 0.)).norm(), 1e-12);
+}
+
+// The stiffness is assembled in place; it must equal, bit for bit, the matrix of the triplet list
+// it replaced, and be symmetric bit for bit (the systems read its columns as rows).
+TEST(Laplacian, StiffnessIsTheTripletMatrixBitForBit)
+{
+  auto soup = test_meshes::jittered_grid(12, 0.35);
+  soup.points.push_back({0.5, -0.5, 0.});
+  soup.points.push_back({1.5, -0.5, 0.});
+  soup.points.push_back({2.5, -0.5, 0.}); // a zero-area triangle
+  const std::size_t n = soup.points.size();
+  soup.triangles.push_back({n - 3, n - 2, n - 1});
+  Mesh m = test_meshes::to_mesh<Mesh>(soup);
+  const Geometry g(m, get(CGAL::vertex_point, m));
+  std::vector<Eigen::Triplet<double> > t;
+  for(std::size_t i = 0; i < g.number_of_vertices(); ++i) t.emplace_back(int(i), int(i), 0.);
+  for(std::size_t f = 0; f < g.number_of_faces(); ++f)
+    for(int c = 0; c < 3; ++c) {
+      const int i = int(g.faces[f][(c + 1) % 3]), j = int(g.faces[f][(c + 2) % 3]);
+      const double w = 0.5 * g.corner_cotangents(f)[c];
+      t.emplace_back(i, j, -w);
+      t.emplace_back(j, i, -w);
+      t.emplace_back(i, i, w);
+      t.emplace_back(j, j, w);
+    }
+  Eigen::SparseMatrix<double> expected(g.stiffness.rows(), g.stiffness.cols());
+  expected.setFromTriplets(t.begin(), t.end());
+  const Eigen::SparseMatrix<double>& K = g.stiffness;
+  ASSERT_TRUE(K.isCompressed());
+  ASSERT_EQ(K.nonZeros(), expected.nonZeros());
+  EXPECT_TRUE(std::equal(K.outerIndexPtr(), K.outerIndexPtr() + K.outerSize() + 1, expected.outerIndexPtr()));
+  EXPECT_TRUE(std::equal(K.innerIndexPtr(), K.innerIndexPtr() + K.nonZeros(), expected.innerIndexPtr()));
+  EXPECT_EQ(std::memcmp(K.valuePtr(), expected.valuePtr(), sizeof(double) * std::size_t(K.nonZeros())), 0);
+  const Eigen::SparseMatrix<double> transposed = K.transpose();
+  EXPECT_EQ(std::memcmp(K.valuePtr(), transposed.valuePtr(), sizeof(double) * std::size_t(K.nonZeros())), 0);
 }
 
 TEST(Divergence, OfGradientIsTheLaplacian)

@@ -67,6 +67,18 @@ public:
     return true;
   }
 
+  /// \cond SKIP_IN_MANUAL
+  /// `factor()` for a matrix given by rows (see `internal::Csr_matrix::refer()`), read in place by the
+  /// Krylov method; a column-major copy is made only for a factorization.
+  bool factor_rows(Eigen::Index n, const int* row_start, const int* column, const double* value, const int* diagonal)
+  {
+    State& s = *state_;
+    s.csr.refer(n, row_start, column, value, diagonal);
+    s.matrix = nullptr;
+    return s.direct ? factorize() : true;
+  }
+  /// \endcond
+
   /// solves with the matrix of the last `factor()`; `X` is the starting guess on input.
   bool linear_solver(const Vector& B, Vector& X)
   {
@@ -107,6 +119,10 @@ private:
   bool factorize()
   {
     State& s = *state_;
+    if(!s.matrix) { // given by rows
+      s.copy = s.csr.column_major();
+      s.matrix = &s.copy;
+    }
     if(s.analysed_nonzeros != s.matrix->nonZeros() || s.analysed_size != s.matrix->rows()) {
       if(s.symmetric) s.ldlt.analyzePattern(*s.matrix);
       else s.lu.analyzePattern(*s.matrix);
@@ -128,7 +144,8 @@ private:
     // is the same to 3 decimals on fandisk and anchor at 1e-8, 1e-6 and 1e-5, with fewer iterations.
     double tolerance = 1e-6;
     int max_iterations = 200;
-    const EigenType* matrix = nullptr;
+    const EigenType* matrix = nullptr; // the matrix to factorize: the caller's, or `copy`
+    EigenType copy;
     Eigen::Index analysed_nonzeros = -1, analysed_size = -1;
     internal::Csr_matrix csr;
     internal::Block_krylov krylov;

@@ -86,6 +86,10 @@ public:
     declare_symmetry(u_system_.solver(), p_.discretization == Smoothing_discretization::SYMMETRIC, 0);
     declare_symmetry(z_system_.solver(), true, 0);
     cache_face_positions();
+    if(p_.discretization == Smoothing_discretization::SYMMETRIC) {
+      corner_cot_.resize(g.number_of_faces());
+      for(std::size_t f = 0; f < corner_cot_.size(); ++f) corner_cot_[f] = g.corner_cotangents(f);
+    }
   }
 
   /// One iteration; returns max_i |z_i^{n+1} - z_i^n|.
@@ -102,20 +106,21 @@ public:
   const Eigen::VectorXd& canyon() const { return z_; }
   const Eigen::MatrixXd& measure() const { return u0_; }
   std::size_t number_of_iterations() const { return iterations_; }
-  /// The matrices of the last iteration, in the 1-ring pattern (for tests and diagnostics).
-  const Sparse_matrix& u_matrix() const { return u_system_.matrix(); }
-  const Sparse_matrix& z_matrix() const { return z_system_.matrix(); }
+  /// Copies of the matrices of the last iteration, in the 1-ring pattern (for tests and diagnostics).
+  Sparse_matrix u_matrix() const { return u_system_.matrix(); }
+  Sparse_matrix z_matrix() const { return z_system_.matrix(); }
   const Canyon_parameters& parameters() const { return p_; }
   const Step_timings& timings() const { return timings_; }
 
   /// Σ_channels |∇u_c|² at each vertex with the vertex gradients (3.5).
   Eigen::VectorXd squared_gradient_norm(const Eigen::MatrixXd& u) const
   {
-    Eigen::VectorXd s = Eigen::VectorXd::Zero(u.rows());
-    for(Eigen::Index c = 0; c < u.cols(); ++c) {
-      const auto grad = g_.vertex_gradients(u.col(c));
-      parallel_for_each_index(s.size(), [&](std::ptrdiff_t i) { s[i] += grad[std::size_t(i)].squaredNorm(); });
-    }
+    Eigen::VectorXd s(u.rows());
+    parallel_for_each_index(s.size(), [&](std::ptrdiff_t i) {
+      double sum = 0.;
+      for(Eigen::Index c = 0; c < u.cols(); ++c) sum += g_.vertex_gradient(std::size_t(i), u.col(c)).squaredNorm();
+      s[i] = sum;
+    });
     return s;
   }
 
@@ -130,32 +135,32 @@ private:
 
   void cache_face_positions()
   {
-    // Both systems copy the stiffness pattern, so one table of positions serves both.
+    // Both systems have the stiffness pattern, so one table of positions serves both.
     const auto& F = g_.faces;
     face_pos_.resize(F.size());
-    for(std::size_t f = 0; f < F.size(); ++f)
+    parallel_for_each_index(std::ptrdiff_t(F.size()), [&](std::ptrdiff_t f) {
       for(int a = 0; a < 3; ++a)
         for(int b = 0; b < 3; ++b)
-          face_pos_[f][3 * a + b] = u_system_.position(Eigen::Index(F[f][a]), Eigen::Index(F[f][b]));
-    diag_pos_.resize(g_.number_of_vertices());
-    for(std::size_t i = 0; i < diag_pos_.size(); ++i) diag_pos_[i] = u_system_.position(Eigen::Index(i), Eigen::Index(i));
+          face_pos_[std::size_t(f)][3 * a + b] =
+              int(u_system_.position(Eigen::Index(F[std::size_t(f)][a]), Eigen::Index(F[std::size_t(f)][b])));
+    });
   }
 
   void solve_u()
   {
     auto start = Clock::now();
-    Sparse_matrix& A = u_system_.matrix();
+    double* A = u_system_.values();
     const double bt = p_.beta * p_.time_step, gt = p_.gamma * p_.time_step;
     u_rhs_ = u_ + gt * u0_;
     if(p_.discretization == Smoothing_discretization::PAPER) {
       assemble_paper_u(A, bt);
-      parallel_for_each_index(u_rhs_.rows(), [&](std::ptrdiff_t i) { A.valuePtr()[diag_pos_[std::size_t(i)]] += 1. + gt; });
+      parallel_for_each_index(u_rhs_.rows(), [&](std::ptrdiff_t i) { A[u_system_.diagonal_position(i)] += 1. + gt; });
     } else {
       assemble_symmetric_u(A, bt);
       parallel_for_each_index(u_rhs_.rows(), [&](std::ptrdiff_t i) {
         const double m = g_.mixed_area[std::size_t(i)];
         if(m > 0) u_rhs_.row(i) *= m;
-        A.valuePtr()[diag_pos_[std::size_t(i)]] += (m > 0 ? m : 1.) * (1. + gt); // a vertex without area keeps (3.10)'s identity row
+        A[u_system_.diagonal_position(i)] += (m > 0 ? m : 1.) * (1. + gt); // a vertex without area keeps (3.10)'s identity row
       });
     }
     timings_.u_assembly += seconds_since(start);
@@ -164,39 +169,37 @@ private:
     timings_.u_solve += seconds_since(start);
   }
 
-  // Every loop below is a gather: vertex i writes only the entries of row i (A's pattern is
-  // symmetric, so row i's entries are (i, j) for the j of the 1-ring), hence parallel and
-  // deterministic. `A` is column-major: entry (i, j) lives in column j.
+  // Every loop below is a gather: vertex i writes only the entries of row i (A's values are kept
+  // by rows in the stiffness pattern, whose column i lists the j of the 1-ring), hence parallel and
+  // deterministic.
 
   // (3.10): a_ij = δ_ij(1 + γΔt) + βΔt [ z_i²/A_M(i) K_ij - 2 z_i/A(i)² ⟨G_z(i), Σ_{T∋i,j} |T| ∇φ_jT⟩ ],
   // with K the cotangent stiffness (K_ii = Σ w_ij, K_ij = -w_ij) and G_z(i) = Σ_{T∋i} |T| ∇z|_T.
-  void assemble_paper_u(Sparse_matrix& A, double bt)
+  void assemble_paper_u(double* A, double bt)
   {
+    // K is symmetric bit for bit, so its value k in column i is K_ij as well as K_ji.
     const Sparse_matrix& K = g_.stiffness;
-    parallel_for_each_index(A.outerSize(), [&](std::ptrdiff_t j) {
-      for(Eigen::Index k = K.outerIndexPtr()[j]; k < K.outerIndexPtr()[j + 1]; ++k) {
-        const Eigen::Index i = K.innerIndexPtr()[k];
-        A.valuePtr()[k] = K.valuePtr()[k] * bt * z_[i] * z_[i] * inverse(g_.mixed_area[std::size_t(i)]);
-      }
+    parallel_for_each_index(z_.size(), [&](std::ptrdiff_t i) {
+      for(Eigen::Index k = K.outerIndexPtr()[i]; k < K.outerIndexPtr()[i + 1]; ++k)
+        A[k] = K.valuePtr()[k] * bt * z_[i] * z_[i] * inverse(g_.mixed_area[std::size_t(i)]);
     });
     // G_z(i) / A(i)^2 = ∇z(v_i) / A(i), with the vertex gradient (3.5) (0 where A(i) = 0)
-    const std::vector<Vec3> grad_z = g_.vertex_gradients(z_);
     parallel_for_each_index(z_.size(), [&](std::ptrdiff_t i) {
+      const Vec3 grad_z = g_.vertex_gradient(std::size_t(i), z_);
       const double coupling = bt * 2. * z_[i] * inverse(g_.ring_area[std::size_t(i)]);
       for(std::size_t f : g_.vertex_faces[std::size_t(i)]) {
         const int a = g_.corner_of(f, std::size_t(i));
         for(int b = 0; b < 3; ++b)
-          A.valuePtr()[face_pos_[f][3 * a + b]] -=
-              coupling * g_.face_area[f] * grad_z[std::size_t(i)].dot(g_.hat_gradient[f][b]);
+          A[face_pos_[f][3 * a + b]] -= coupling * g_.face_area[f] * grad_z.dot(g_.hat_gradient[f][b]);
       }
     });
   }
 
   // Symmetric variant: βΔt K(z²) with K(z²)_ij = Σ_T z̄_T² |T| ∇φ_i·∇φ_j (z̄_T² = mean of z² on T),
   // i.e. the cotangent stiffness with per-face weights; the mass is lumped (diag A_M).
-  void assemble_symmetric_u(Sparse_matrix& A, double bt)
+  void assemble_symmetric_u(double* A, double bt)
   {
-    std::fill(A.valuePtr(), A.valuePtr() + A.nonZeros(), 0.);
+    std::fill(A, A + g_.stiffness.nonZeros(), 0.);
     parallel_for_each_index(z_.size(), [&](std::ptrdiff_t i) {
       for(std::size_t f : g_.vertex_faces[std::size_t(i)]) {
         const auto& t = g_.faces[f];
@@ -205,9 +208,9 @@ private:
         // Row i of the face's stiffness: the edge (a, b) weighs the cotangent of the corner opposite it.
         const int a = g_.corner_of(f, std::size_t(i));
         for(int b : {(a + 1) % 3, (a + 2) % 3}) {
-          const double e = 0.5 * bt * z2 * g_.corner_cot[f][3 - a - b];
-          A.valuePtr()[face_pos_[f][3 * a + b]] -= e;
-          A.valuePtr()[face_pos_[f][3 * a + a]] += e;
+          const double e = 0.5 * bt * z2 * corner_cot_[f][3 - a - b];
+          A[face_pos_[f][3 * a + b]] -= e;
+          A[face_pos_[f][3 * a + a]] += e;
         }
       }
     });
@@ -218,16 +221,16 @@ private:
   void solve_z()
   {
     auto start = Clock::now();
-    Sparse_matrix& A = z_system_.matrix();
+    double* A = z_system_.values();
     const double at = p_.alpha * p_.time_step, bt = p_.beta * p_.time_step;
     const Sparse_matrix& K = g_.stiffness;
-    parallel_for_each_index(K.nonZeros(), [&](std::ptrdiff_t k) { A.valuePtr()[k] = p_.epsilon * at * K.valuePtr()[k]; });
+    parallel_for_each_index(K.nonZeros(), [&](std::ptrdiff_t k) { A[k] = p_.epsilon * at * K.valuePtr()[k]; });
     const Eigen::VectorXd grad2 = squared_gradient_norm(u_);
     z_rhs_.resize(z_.size(), 1);
     parallel_for_each_index(z_.size(), [&](std::ptrdiff_t i) {
       const double m = g_.mixed_area[std::size_t(i)];
       const double w = m > 0 ? m : 1.; // a vertex without area keeps the unscaled row of (3.11)
-      A.valuePtr()[diag_pos_[std::size_t(i)]] += w * (1. + at / p_.epsilon + (m > 0 ? bt * grad2[i] : 0.));
+      A[z_system_.diagonal_position(i)] += w * (1. + at / p_.epsilon + (m > 0 ? bt * grad2[i] : 0.));
       z_rhs_(i, 0) = w * (z_[i] + at / p_.epsilon);
     });
     z_column_ = z_;
@@ -245,8 +248,8 @@ private:
   Eigen::MatrixXd u_rhs_, z_rhs_, z_column_; // reused across iterations
   Fixed_pattern_system<USolver> u_system_;
   Fixed_pattern_system<ZSolver> z_system_;
-  std::vector<std::array<Eigen::Index, 9> > face_pos_; // (corner a, corner b) -> value index
-  std::vector<Eigen::Index> diag_pos_;
+  std::vector<std::array<int, 9> > face_pos_; // (corner a, corner b) -> value index
+  std::vector<std::array<double, 3> > corner_cot_; // SYMMETRIC only: the cotangents of each face
   std::size_t iterations_ = 0;
   Step_timings timings_;
 };

@@ -24,12 +24,28 @@ namespace CGAL {
 namespace Feature_lines {
 namespace internal {
 
-/// A square matrix in compressed sparse rows, refreshed from a column-major Eigen matrix whose
-/// pattern is analysed once.
+/// The first position in the sorted [begin, end) whose index is not below j (`std::lower_bound`), by
+/// counting on short ranges: the rows of a 1-ring pattern have about 7 entries, where bisection's
+/// mispredicted branches cost more than the comparisons.
+inline const int* sorted_lower_bound(const int* begin, const int* end, int j)
+{
+  if(end - begin > 32) return std::lower_bound(begin, end, j);
+  std::ptrdiff_t below = 0;
+  for(const int* it = begin; it != end; ++it) below += *it < j;
+  return begin + below;
+}
+
+/// A square matrix in compressed sparse rows, with the inverse of its diagonal. Either a copy of a
+/// column-major Eigen matrix whose pattern is analysed once (`assign()`), or a view on rows stored
+/// elsewhere (`refer()`: the package's systems keep their values by rows in the stiffness pattern).
 class Csr_matrix
 {
 public:
   typedef Eigen::SparseMatrix<double> Csc;
+
+  Csr_matrix() = default;
+  Csr_matrix(const Csr_matrix&) = delete; // the pointers may point into this object's arrays
+  Csr_matrix& operator=(const Csr_matrix&) = delete;
 
   /// Takes the values of `a`; rebuilds the row structure only when the pattern changed.
   void assign(const Csc& a)
@@ -42,12 +58,23 @@ public:
     }
     if(!same_pattern(a)) analyse(a);
     const double* v = a.valuePtr();
-    for(std::size_t k = 0; k < value_.size(); ++k) value_[k] = v[csc_position_[k]];
-    inverse_diagonal_.assign(std::size_t(n_), 1.);
-    for(std::size_t k = 0; k < diagonal_position_.size(); ++k) {
-      const double d = value_[std::size_t(diagonal_position_[k])];
-      if(d != 0) inverse_diagonal_[std::size_t(diagonal_row_[k])] = 1. / d; // Eigen's Jacobi: 1 where the diagonal is 0
-    }
+    for(std::size_t k = 0; k < own_value_.size(); ++k) own_value_[k] = v[csc_position_[k]];
+    n_ = a.rows();
+    row_start_ = own_row_start_.data();
+    column_ = own_column_.data();
+    value_ = own_value_.data();
+    invert_diagonal(diagonal_position_.data(), diagonal_row_.data(), diagonal_position_.size());
+  }
+
+  /// Refers to the `n` rows given by `row_start` (n + 1 offsets), `column` (increasing in each row) and
+  /// `value`, which must outlive their use; `diagonal[i]` is the position of entry (i, i).
+  void refer(Eigen::Index n, const int* row_start, const int* column, const double* value, const int* diagonal)
+  {
+    n_ = n;
+    row_start_ = row_start;
+    column_ = column;
+    value_ = value;
+    invert_diagonal(diagonal, nullptr, std::size_t(n));
   }
 
   Eigen::Index rows() const { return n_; }
@@ -58,48 +85,69 @@ public:
   {
     const double* xc = x.data() + c * x.rows();
     double s = 0.;
-    for(int k = row_start_[std::size_t(i)]; k < row_start_[std::size_t(i) + 1]; ++k)
-      s += value_[std::size_t(k)] * xc[column_[std::size_t(k)]];
+    for(int k = row_start_[i]; k < row_start_[i + 1]; ++k) s += value_[k] * xc[column_[k]];
     return s;
   }
 
+  /// The same matrix in column-major order (for a factorization).
+  Csc column_major() const
+  {
+    return Csc(Eigen::Map<const Eigen::SparseMatrix<double, Eigen::RowMajor> >(n_, n_, row_start_[n_], row_start_,
+                                                                               column_, value_));
+  }
+
 private:
+  // Eigen's Jacobi: 1 where the diagonal is 0. `row` null: position k is row k's.
+  void invert_diagonal(const int* position, const int* row, std::size_t count)
+  {
+    inverse_diagonal_.assign(std::size_t(n_), 1.);
+    for(std::size_t k = 0; k < count; ++k) {
+      const double d = value_[position[k]];
+      if(d != 0) inverse_diagonal_[row ? std::size_t(row[k]) : k] = 1. / d;
+    }
+  }
+
   bool same_pattern(const Csc& a) const
   {
-    return a.rows() == n_ && Eigen::Index(csc_outer_.size()) == n_ + 1 &&
+    return a.rows() == Eigen::Index(csc_outer_.size()) - 1 &&
            std::equal(csc_outer_.begin(), csc_outer_.end(), a.outerIndexPtr()) &&
            std::equal(csc_inner_.begin(), csc_inner_.end(), a.innerIndexPtr());
   }
 
   void analyse(const Csc& a)
   {
-    n_ = a.rows();
+    const Eigen::Index n = a.rows();
     const std::size_t nnz = std::size_t(a.nonZeros());
-    csc_outer_.assign(a.outerIndexPtr(), a.outerIndexPtr() + n_ + 1);
+    csc_outer_.assign(a.outerIndexPtr(), a.outerIndexPtr() + n + 1);
     csc_inner_.assign(a.innerIndexPtr(), a.innerIndexPtr() + nnz);
-    row_start_.assign(std::size_t(n_) + 1, 0);
-    for(int i : csc_inner_) ++row_start_[std::size_t(i) + 1];
-    for(std::size_t i = 0; i < std::size_t(n_); ++i) row_start_[i + 1] += row_start_[i];
-    std::vector<int> next(row_start_.begin(), row_start_.end() - 1);
-    column_.resize(nnz);
+    own_row_start_.assign(std::size_t(n) + 1, 0);
+    for(int i : csc_inner_) ++own_row_start_[std::size_t(i) + 1];
+    for(std::size_t i = 0; i < std::size_t(n); ++i) own_row_start_[i + 1] += own_row_start_[i];
+    std::vector<int> next(own_row_start_.begin(), own_row_start_.end() - 1);
+    own_column_.resize(nnz);
     csc_position_.resize(nnz);
     diagonal_position_.clear();
     diagonal_row_.clear();
-    for(int j = 0; j < int(n_); ++j)
+    for(int j = 0; j < int(n); ++j)
       for(int k = csc_outer_[std::size_t(j)]; k < csc_outer_[std::size_t(j) + 1]; ++k) {
         const int i = csc_inner_[std::size_t(k)], slot = next[std::size_t(i)]++;
-        column_[std::size_t(slot)] = j;
+        own_column_[std::size_t(slot)] = j;
         csc_position_[std::size_t(slot)] = k;
         if(i == j) { diagonal_position_.push_back(slot); diagonal_row_.push_back(i); }
       }
-    value_.resize(nnz);
+    own_value_.resize(nnz);
   }
 
-  Eigen::Index n_ = -1;
-  std::vector<int> csc_outer_, csc_inner_;                     // the analysed pattern
-  std::vector<int> row_start_, column_, csc_position_;         // CSR structure, and where each value comes from
+  Eigen::Index n_ = 0;
+  const int* row_start_ = nullptr; // the rows read by the solvers: this object's arrays or another's
+  const int* column_ = nullptr;
+  const double* value_ = nullptr;
+  std::vector<double> inverse_diagonal_;
+  // assign() only: the analysed pattern, the rows, and where each value comes from
+  std::vector<int> csc_outer_, csc_inner_;
+  std::vector<int> own_row_start_, own_column_, csc_position_;
   std::vector<int> diagonal_position_, diagonal_row_;
-  std::vector<double> value_, inverse_diagonal_;
+  std::vector<double> own_value_;
 };
 
 /// Reusable vectors and per-block partial sums of the Krylov iterations.
@@ -112,7 +160,7 @@ public:
                           int max_iterations)
   {
     const Eigen::Index n = A.rows(), k = b.cols();
-    resize(n, k, 3);
+    resize(n, k, 3, 4);
     Eigen::MatrixXd &r = w_[0], &z = w_[1], &p = w_[2], &q = w_[3];
     // r = b - A x, z = D^-1 r, p = z; sums (r, z), (r, r), (b, b)
     run(n, k, 3, [&](Eigen::Index i, Eigen::Index c, double* s) {
@@ -165,7 +213,7 @@ public:
                 int max_iterations)
   {
     const Eigen::Index n = A.rows(), k = b.cols();
-    resize(n, k, 3);
+    resize(n, k, 3, 7);
     Eigen::MatrixXd &r = w_[0], &r_hat = w_[1], &p = w_[2], &v = w_[3], &y = w_[4], &z = w_[5], &t = w_[6];
     run(n, k, 3, [&](Eigen::Index i, Eigen::Index c, double* s) { // r = r_hat = b - A x, p = v = 0
       r(i, c) = r_hat(i, c) = b(i, c) - A.row_times(i, x, c);
@@ -242,10 +290,11 @@ private:
     return a;
   }
 
-  void resize(Eigen::Index n, Eigen::Index k, int sums)
+  // The first `vectors` work vectors, n x k (conjugate gradients use 4 of them).
+  void resize(Eigen::Index n, Eigen::Index k, int sums, std::size_t vectors)
   {
-    for(Eigen::MatrixXd& w : w_)
-      if(w.rows() != n || w.cols() != k) w.resize(n, k);
+    for(std::size_t v = 0; v < vectors; ++v)
+      if(w_[v].rows() != n || w_[v].cols() != k) w_[v].resize(n, k);
     blocks_ = number_of_blocks(n);
     k_ = k;
     partial_.reserve(std::size_t(blocks_ * k * sums));

@@ -13,6 +13,7 @@
 #include <CGAL/boost/graph/named_params_helper.h>
 #include <CGAL/boost/graph/iterator.h>
 #include <CGAL/Dynamic_property_map.h>
+#include <CGAL/Feature_lines/internal/Block_krylov.h>
 #include <CGAL/Feature_lines/internal/parallel.h>
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/Spatial_sort_traits_adapter_3.h>
@@ -26,7 +27,9 @@
 
 #include <algorithm>
 #include <array>
+#include <climits>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -53,6 +56,29 @@ template <class TriangleMesh>
 auto face_range(const TriangleMesh& tm) { return faces(tm); }
 template <class TriangleMesh>
 auto vertex_range(const TriangleMesh& tm) { return vertices(tm); }
+
+/// Lists of indices stored one after another (offsets and indices), such as the faces around each
+/// vertex: two arrays instead of one allocation per list. `lists[i]` is a range of list i's indices.
+struct Index_lists
+{
+  typedef std::uint32_t Index; // the systems' sparse matrices index with int, so faces fit too
+
+  struct Range
+  {
+    const Index *first, *last;
+    const Index* begin() const { return first; }
+    const Index* end() const { return last; }
+    std::size_t size() const { return std::size_t(last - first); }
+    bool empty() const { return first == last; }
+    Index operator[](std::size_t k) const { return first[k]; }
+  };
+
+  std::vector<Index> start{0}; // list i is index[start[i]], ..., index[start[i + 1] - 1]
+  std::vector<Index> index;
+
+  Range operator[](std::size_t i) const { return {index.data() + start[i], index.data() + start[i + 1]}; }
+  std::size_t size() const { return start.size() - 1; }
+};
 
 /// Geometry of one triangle mesh with contiguous vertex and face indices (0..n-1), safe
 /// for meshes with removed elements. Coordinates are stored in double precision and can
@@ -81,8 +107,11 @@ public:
     read_mesh(tm, vpm);
     normalize(unit_edge_length);
     compute_faces();
-    compute_vertices(tm);
-    assemble_stiffness();
+    compute_vertex_faces();
+    std::vector<std::array<double, 3> > cot(faces.size()); // needed twice while building
+    parallel_for_each_index(std::ptrdiff_t(faces.size()), [&](std::ptrdiff_t f) { cot[std::size_t(f)] = corner_cotangents(std::size_t(f)); });
+    compute_vertices(cot);
+    assemble_stiffness(cot);
   }
 
   std::size_t number_of_vertices() const { return vertex_handles.size(); }
@@ -111,21 +140,61 @@ public:
   std::vector<Vec3> input_points;                // coordinates as given
   std::vector<std::array<std::size_t, 3> > faces;
   std::vector<double> face_area;                 // |T|
-  std::vector<Vec3> face_normal;                 // unit, 0 on degenerate faces
   std::vector<std::array<Vec3, 3> > hat_gradient; // ∇φ of each corner's vertex on the face
-  std::vector<std::array<double, 3> > corner_cot;  // cot of the angle at each corner
-  std::vector<std::array<double, 3> > corner_angle;
   std::vector<char> face_is_degenerate;
   std::vector<double> ring_area;                 // A(v) = Σ_{T∋v} |T|, used by (3.5)
   std::vector<double> mixed_area;                // A_M(v), mixed Voronoi, used by (3.6)
   std::vector<Vec3> vertex_normal;               // area-weighted, unit (0 if undefined)
   std::vector<char> vertex_is_border;
-  std::vector<std::vector<std::size_t> > vertex_faces; // faces around each vertex
+  Index_lists vertex_faces;                      // faces around each vertex, in increasing order
   Sparse_matrix stiffness; // K_ij = -w_ij, K_ii = Σ_j w_ij, w_ij = (cot α_ij + cot β_ij)/2
   Vec3 center = Vec3::Zero();
   double scale = 1.;       // normalized = scale * (input - center)
   double mean_edge_length = 0.; // in input units
   double bbox_diagonal = 0.;    // in input units
+
+  // ---- per-face quantities computed when asked (they are read rarely, and storing them
+  // would cost more memory than the rest of the geometry); 0 on degenerate faces -----------
+  /// The unit normal of face `f`.
+  Vec3 face_normal(std::size_t f) const
+  {
+    if(face_is_degenerate[f]) return Vec3::Zero();
+    const Vec3 n = face_cross(f);
+    return n / std::sqrt(n.squaredNorm());
+  }
+
+  /// The cotangent of the angle at each corner of face `f`.
+  std::array<double, 3> corner_cotangents(std::size_t f) const
+  {
+    std::array<double, 3> cot = {0., 0., 0.};
+    if(face_is_degenerate[f]) return cot;
+    const auto& t = faces[f];
+    const Vec3 p[3] = {points[t[0]], points[t[1]], points[t[2]]};
+    const double nn = std::sqrt(face_cross(f).squaredNorm());
+    for(int c = 0; c < 3; ++c) {
+      const Vec3 a = p[(c + 1) % 3] - p[c], b = p[(c + 2) % 3] - p[c];
+      cot[c] = a.dot(b) / nn;
+    }
+    return cot;
+  }
+
+  /// The interior angle at each corner of face `f`: defined even for needles, π/3 on a face whose
+  /// vertices coincide.
+  std::array<double, 3> corner_angles(std::size_t f) const
+  {
+    const auto& t = faces[f];
+    const Vec3 p[3] = {points[t[0]], points[t[1]], points[t[2]]};
+    std::array<double, 3> angle;
+    double longest2 = 0.;
+    for(int c = 0; c < 3; ++c) {
+      const Vec3 a = p[(c + 1) % 3] - p[c], b = p[(c + 2) % 3] - p[c];
+      const double an = a.norm(), bn = b.norm();
+      angle[c] = (an > 0 && bn > 0) ? std::acos((std::max)(-1., (std::min)(1., a.dot(b) / (an * bn)))) : 0.;
+      longest2 = (std::max)(longest2, a.squaredNorm());
+    }
+    if(longest2 == 0.) angle = {CGAL_PI / 3, CGAL_PI / 3, CGAL_PI / 3};
+    return angle;
+  }
 
   // ---- operators ---------------------------------------------------------------------
   /// ∇f on face `f` for a P1 function with vertex values `values`.
@@ -137,21 +206,23 @@ public:
            values[t[2]] * hat_gradient[f][2];
   }
 
-  /// (3.5): area-weighted average of the face gradients around each vertex.
+  /// (3.5) at vertex `i`: area-weighted average of the face gradients around it. Recomputing the face
+  /// gradients at each of their vertices is cheaper than storing them (a pass over memory).
+  template <class Values>
+  Vec3 vertex_gradient(std::size_t i, const Values& values) const
+  {
+    Vec3 sum = Vec3::Zero();
+    for(std::size_t f : vertex_faces[i]) sum += face_area[f] * face_gradient(f, values);
+    const double a = ring_area[i];
+    return a > 0 ? Vec3(sum / a) : Vec3::Zero();
+  }
+
+  /// (3.5) at every vertex.
   template <class Values>
   std::vector<Vec3> vertex_gradients(const Values& values) const
   {
-    std::vector<Vec3> weighted(faces.size()); // |T| ∇f|_T
-    parallel_for_each_index(std::ptrdiff_t(faces.size()), [&](std::ptrdiff_t f) {
-      weighted[std::size_t(f)] = face_area[std::size_t(f)] * face_gradient(std::size_t(f), values);
-    });
     std::vector<Vec3> g(number_of_vertices());
-    parallel_for_each_index(std::ptrdiff_t(g.size()), [&](std::ptrdiff_t i) { // a gather: each vertex writes its own
-      Vec3 sum = Vec3::Zero();
-      for(std::size_t f : vertex_faces[std::size_t(i)]) sum += weighted[f];
-      const double a = ring_area[std::size_t(i)];
-      g[std::size_t(i)] = a > 0 ? Vec3(sum / a) : Vec3::Zero();
-    });
+    parallel_for_each_index(std::ptrdiff_t(g.size()), [&](std::ptrdiff_t i) { g[std::size_t(i)] = vertex_gradient(std::size_t(i), values); });
     return g;
   }
 
@@ -207,8 +278,10 @@ public:
   {
     std::vector<double> d(number_of_vertices());
     for(std::size_t i = 0; i < d.size(); ++i) d[i] = vertex_is_border[i] ? CGAL_PI : 2 * CGAL_PI;
-    for(std::size_t f = 0; f < faces.size(); ++f)
-      for(int c = 0; c < 3; ++c) d[faces[f][c]] -= corner_angle[f][c];
+    for(std::size_t f = 0; f < faces.size(); ++f) {
+      const std::array<double, 3> angle = corner_angles(f);
+      for(int c = 0; c < 3; ++c) d[faces[f][c]] -= angle[c];
+    }
     return d;
   }
 
@@ -229,23 +302,35 @@ private:
       points_in_mesh_order.push_back(q);
     }
     mesh_position = hilbert_order(points_in_mesh_order);
+    // In the mesh's order, which keeps its connectivity in cache (4x faster than in ours at 600K vertices).
+    std::vector<char> border(handles.size());
+    parallel_for_each_index(std::ptrdiff_t(handles.size()), [&](std::ptrdiff_t k) {
+      border[std::size_t(k)] = CGAL::is_border(handles[std::size_t(k)], tm) != boost::none;
+    });
     vertex_handles.reserve(handles.size());
     input_points.reserve(handles.size());
+    vertex_is_border.reserve(handles.size());
     for(std::size_t k : mesh_position) {
       put(vertex_index, handles[k], vertex_handles.size());
       vertex_handles.push_back(handles[k]);
       input_points.push_back(points_in_mesh_order[k]);
+      vertex_is_border.push_back(border[k]);
     }
-    faces.reserve(face_range(tm).size());
+    std::vector<std::array<std::size_t, 3> > in_mesh_order;
+    in_mesh_order.reserve(face_range(tm).size());
     for(face_descriptor f : face_range(tm)) {
       std::array<std::size_t, 3> t;
       int c = 0;
       for(vertex_descriptor v : CGAL::vertices_around_face(halfedge(f, tm), tm)) t[c++] = get(vertex_index, v);
-      faces.push_back(t);
+      in_mesh_order.push_back(t);
     }
+    // Sorted by first vertex, keeping the mesh's order among equals: a counting sort.
     auto first_vertex = [](const std::array<std::size_t, 3>& t) { return (std::min)({t[0], t[1], t[2]}); };
-    std::stable_sort(faces.begin(), faces.end(),
-                     [&](const auto& a, const auto& b) { return first_vertex(a) < first_vertex(b); });
+    std::vector<std::size_t> next(handles.size() + 1, 0);
+    for(const auto& t : in_mesh_order) ++next[first_vertex(t) + 1];
+    for(std::size_t i = 0; i < handles.size(); ++i) next[i + 1] += next[i];
+    faces.resize(in_mesh_order.size());
+    for(const auto& t : in_mesh_order) faces[next[first_vertex(t)]++] = t;
   }
 
   // The positions in `points` sorted along a Hilbert curve (CGAL's median policy: deterministic).
@@ -285,76 +370,91 @@ private:
     for(std::size_t i = 0; i < points.size(); ++i) points[i] = scale * (input_points[i] - center);
   }
 
+  // (p1 - p0) x (p2 - p0) on face f: |n| = 2|T|.
+  Vec3 face_cross(std::size_t f) const
+  {
+    const auto& t = faces[f];
+    return (points[t[1]] - points[t[0]]).cross(points[t[2]] - points[t[0]]);
+  }
+
   void compute_faces()
   {
     const std::size_t nf = faces.size();
     face_area.assign(nf, 0.);
-    face_normal.assign(nf, Vec3::Zero());
     hat_gradient.assign(nf, {Vec3::Zero(), Vec3::Zero(), Vec3::Zero()});
-    corner_cot.assign(nf, {0., 0., 0.});
-    corner_angle.assign(nf, {0., 0., 0.});
     face_is_degenerate.assign(nf, 0);
-    for(std::size_t f = 0; f < nf; ++f) {
+    parallel_for_each_index(std::ptrdiff_t(nf), [&](std::ptrdiff_t fi) {
+      const std::size_t f = std::size_t(fi);
       const auto& t = faces[f];
       const Vec3 p[3] = {points[t[0]], points[t[1]], points[t[2]]};
-      const Vec3 n = (p[1] - p[0]).cross(p[2] - p[0]); // |n| = 2|T|
+      const Vec3 n = face_cross(f);
       double longest2 = 0.;
       for(int c = 0; c < 3; ++c) longest2 = (std::max)(longest2, (p[(c + 1) % 3] - p[c]).squaredNorm());
       const double n2 = n.squaredNorm();
-      for(int c = 0; c < 3; ++c) { // interior angles are defined even for needles
-        const Vec3 a = p[(c + 1) % 3] - p[c], b = p[(c + 2) % 3] - p[c];
-        const double an = a.norm(), bn = b.norm();
-        corner_angle[f][c] = (an > 0 && bn > 0) ? std::acos((std::max)(-1., (std::min)(1., a.dot(b) / (an * bn)))) : 0.;
-      }
       // A triangle whose area is negligible against its longest edge has no usable
       // gradient or cotangent: it gets zero area, zero gradients and zero weights.
       if(!(n2 > 1e-24 * longest2 * longest2) || t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) {
         face_is_degenerate[f] = 1;
-        if(longest2 == 0.) corner_angle[f] = {CGAL_PI / 3, CGAL_PI / 3, CGAL_PI / 3};
-        continue;
+        return;
       }
-      const double nn = std::sqrt(n2);
-      face_area[f] = 0.5 * nn;
-      face_normal[f] = n / nn;
+      face_area[f] = 0.5 * std::sqrt(n2);
       for(int c = 0; c < 3; ++c) {
         const Vec3 e = p[(c + 2) % 3] - p[(c + 1) % 3];
         hat_gradient[f][c] = n.cross(e) / n2; // ⊥ to the opposite edge, towards the corner, |e|/(2|T|)
-        const Vec3 a = p[(c + 1) % 3] - p[c], b = p[(c + 2) % 3] - p[c];
-        corner_cot[f][c] = a.dot(b) / nn;
       }
+    });
+  }
+
+  // The faces around each vertex, counted then filled in face order.
+  void compute_vertex_faces()
+  {
+    const std::size_t nv = number_of_vertices();
+    vertex_faces.start.assign(nv + 1, 0);
+    for(const auto& t : faces)
+      for(std::size_t i : t) ++vertex_faces.start[i + 1];
+    for(std::size_t i = 0; i < nv; ++i) vertex_faces.start[i + 1] += vertex_faces.start[i];
+    vertex_faces.index.resize(3 * faces.size());
+    std::vector<Index_lists::Index> next(vertex_faces.start.begin(), vertex_faces.start.end() - 1);
+    for(std::size_t f = 0; f < faces.size(); ++f)
+      for(std::size_t i : faces[f]) vertex_faces.index[next[i]++] = Index_lists::Index(f);
+  }
+
+  // Calls f(i, f, c) for every corner c of every face f at vertex i, in face then corner order
+  // (the order of a loop over the faces): per-vertex sums are then gathers that run in parallel.
+  template <class F>
+  void for_each_corner_at(std::size_t i, const F& f) const
+  {
+    const Index_lists::Range around = vertex_faces[i];
+    for(std::size_t k = 0; k < around.size(); ++k) {
+      if(k > 0 && around[k] == around[k - 1]) continue; // a face with i twice is listed twice
+      for(int c = 0; c < 3; ++c)
+        if(faces[around[k]][c] == i) f(std::size_t(around[k]), c);
     }
   }
 
-  void compute_vertices(const TriangleMesh& tm)
+  void compute_vertices(const std::vector<std::array<double, 3> >& cot)
   {
     const std::size_t nv = number_of_vertices();
     ring_area.assign(nv, 0.);
     mixed_area.assign(nv, 0.);
     vertex_normal.assign(nv, Vec3::Zero());
-    vertex_faces.assign(nv, {});
-    vertex_is_border.assign(nv, 0);
-    for(std::size_t f = 0; f < faces.size(); ++f) {
-      const auto& t = faces[f];
-      for(int c = 0; c < 3; ++c) {
-        vertex_faces[t[c]].push_back(f);
-        ring_area[t[c]] += face_area[f];
-        vertex_normal[t[c]] += face_area[f] * face_normal[f];
-        mixed_area[t[c]] += mixed_corner_area(f, c);
-      }
-    }
-    for(std::size_t i = 0; i < nv; ++i) {
+    parallel_for_each_index(std::ptrdiff_t(nv), [&](std::ptrdiff_t vi) {
+      const std::size_t i = std::size_t(vi);
+      for_each_corner_at(i, [&](std::size_t f, int c) {
+        ring_area[i] += face_area[f];
+        vertex_normal[i] += face_area[f] * face_normal(f);
+        mixed_area[i] += mixed_corner_area(f, c, cot[f]);
+      });
       const double l = vertex_normal[i].norm();
       vertex_normal[i] = l > 0 ? Vec3(vertex_normal[i] / l) : Vec3::Zero();
-      vertex_is_border[i] = CGAL::is_border(vertex_handles[i], tm) != boost::none;
-    }
+    });
   }
 
   // Meyer et al.'s mixed area of corner c: Voronoi part if the triangle is not obtuse,
   // else |T|/2 at the obtuse corner and |T|/4 at the others.
-  double mixed_corner_area(std::size_t f, int c) const
+  double mixed_corner_area(std::size_t f, int c, const std::array<double, 3>& cot) const
   {
     if(face_is_degenerate[f]) return 0.;
-    const auto& cot = corner_cot[f];
     const int j = (c + 1) % 3, k = (c + 2) % 3;
     if(cot[c] < 0) return 0.5 * face_area[f];
     if(cot[j] < 0 || cot[k] < 0) return 0.25 * face_area[f];
@@ -364,25 +464,64 @@ private:
     return (e_ck * cot[j] + e_cj * cot[k]) / 8.;
   }
 
-  void assemble_stiffness()
+  // The pattern is built directly (column i: i and the vertices of the faces around i, sorted),
+  // not from a list of triplets, which took three times the matrix's memory. Each entry sums its
+  // terms in face order starting from -0 (from 0 on the diagonal): the values of
+  // `setFromTriplets()` on the list (i, i, 0) for every i, then (i, j, -w), (j, i, -w), (i, i, w),
+  // (j, j, w) for every edge (i, j) of every face, bit for bit.
+  void assemble_stiffness(const std::vector<std::array<double, 3> >& cot)
   {
-    std::vector<Eigen::Triplet<double> > triplets;
-    triplets.reserve(12 * faces.size() + number_of_vertices());
-    for(std::size_t i = 0; i < number_of_vertices(); ++i) // every diagonal entry exists, even for isolated vertices
-      triplets.emplace_back(int(i), int(i), 0.);
-    for(std::size_t f = 0; f < faces.size(); ++f) {
-      const auto& t = faces[f];
-      for(int c = 0; c < 3; ++c) { // cot at corner c weighs the opposite edge (i, j)
-        const std::size_t i = t[(c + 1) % 3], j = t[(c + 2) % 3];
-        const double w = 0.5 * corner_cot[f][c];
-        triplets.emplace_back(int(i), int(j), -w);
-        triplets.emplace_back(int(j), int(i), -w);
-        triplets.emplace_back(int(i), int(i), w);
-        triplets.emplace_back(int(j), int(j), w);
+    const std::size_t nv = number_of_vertices();
+    if(double(nv) + 6. * double(faces.size()) > double(INT_MAX))
+      throw std::length_error("CGAL::Feature_lines: the mesh is too large for int sparse-matrix indices");
+    stiffness.resize(Eigen::Index(nv), Eigen::Index(nv));
+    int* outer = stiffness.outerIndexPtr();
+    // The columns of each block of vertices, one after another, then copied in place.
+    std::vector<std::vector<int> > block_columns(static_cast<std::size_t>(number_of_blocks(std::ptrdiff_t(nv))));
+    for_each_block(std::ptrdiff_t(nv), [&](std::ptrdiff_t block, std::ptrdiff_t begin, std::ptrdiff_t end) {
+      std::vector<int>& columns = block_columns[std::size_t(block)];
+      for(std::ptrdiff_t i = begin; i < end; ++i) {
+        const std::size_t first = columns.size();
+        columns.push_back(int(i));
+        for(std::size_t f : vertex_faces[std::size_t(i)])
+          for(std::size_t v : faces[f]) columns.push_back(int(v));
+        std::sort(columns.begin() + first, columns.end());
+        columns.erase(std::unique(columns.begin() + first, columns.end()), columns.end());
+        outer[i + 1] = int(columns.size() - first);
       }
-    }
-    stiffness.resize(Eigen::Index(number_of_vertices()), Eigen::Index(number_of_vertices()));
-    stiffness.setFromTriplets(triplets.begin(), triplets.end());
+    });
+    for(std::size_t i = 0; i < nv; ++i) outer[i + 1] += outer[i];
+    stiffness.resizeNonZeros(outer[nv]);
+    int* inner = stiffness.innerIndexPtr();
+    double* value = stiffness.valuePtr();
+    for_each_block(std::ptrdiff_t(nv), [&](std::ptrdiff_t block, std::ptrdiff_t begin, std::ptrdiff_t) {
+      std::vector<int>& columns = block_columns[std::size_t(block)];
+      std::copy(columns.begin(), columns.end(), inner + outer[begin]);
+      std::vector<int>().swap(columns); // freed as soon as copied
+    });
+    for_each_block(std::ptrdiff_t(nv), [&](std::ptrdiff_t, std::ptrdiff_t begin, std::ptrdiff_t end) {
+      for(std::ptrdiff_t j = begin; j < end; ++j) {
+        for(int k = outer[j]; k < outer[j + 1]; ++k) value[k] = inner[k] == int(j) ? 0. : -0.;
+        // The terms of column j in the list's order: the faces around j, their corners c, each
+        // weighing the opposite edge (a, b); entry (t[c], j) is at value[at[c]].
+        const Index_lists::Range around = vertex_faces[std::size_t(j)];
+        for(std::size_t k = 0; k < around.size(); ++k) {
+          if(k > 0 && around[k] == around[k - 1]) continue;
+          const auto& t = faces[around[k]];
+          int at[3];
+          for(int c = 0; c < 3; ++c)
+            at[c] = int(sorted_lower_bound(inner + outer[j], inner + outer[j + 1], int(t[c])) - inner);
+          for(int c = 0; c < 3; ++c) {
+            const int a = (c + 1) % 3, b = (c + 2) % 3;
+            const double w = 0.5 * cot[around[k]][c];
+            if(t[b] == std::size_t(j)) value[at[a]] += -w;
+            if(t[a] == std::size_t(j)) value[at[b]] += -w;
+            if(t[a] == std::size_t(j)) value[at[a]] += w;
+            if(t[b] == std::size_t(j)) value[at[b]] += w;
+          }
+        }
+      }
+    });
   }
 };
 

@@ -4,10 +4,14 @@
 // A sparse linear system whose matrix keeps the 1-ring pattern across iterations: the
 // pattern is built once, values are refilled in place, and the system is solved through a
 // model of CGAL's `SparseLinearAlgebraWithFactorTraits_d` (e.g. `CGAL::Eigen_solver_traits`),
-// starting from the previous solution when the Eigen solver is iterative.
+// starting from the previous solution when the Eigen solver is iterative. The values are kept by
+// rows in the pattern of the stiffness matrix (no copy of it); the package's own solver reads them
+// there, and any other solver gets its own matrix, refreshed before each solve.
 
 #ifndef CGAL_FEATURE_LINES_INTERNAL_FIXED_PATTERN_SYSTEM_H
 #define CGAL_FEATURE_LINES_INTERNAL_FIXED_PATTERN_SYSTEM_H
+
+#include <CGAL/Feature_lines/internal/Block_krylov.h>
 
 #include <Eigen/SparseCore>
 
@@ -38,6 +42,14 @@ struct Has_solve_columns<S, std::void_t<decltype(std::declval<S&>().solve_column
                                 std::declval<const Eigen::MatrixXd&>(), std::declval<Eigen::MatrixXd&>()))> >
   : std::true_type {};
 
+// Solvers that read the rows in place (`Adaptive_sparse_solver::factor_rows`).
+template <class S, class = void>
+struct Has_factor_rows : std::false_type {};
+template <class S>
+struct Has_factor_rows<S, std::void_t<decltype(std::declval<S&>().factor_rows(
+                              Eigen::Index(), std::declval<const int*>(), std::declval<const int*>(),
+                              std::declval<const double*>(), std::declval<const int*>()))> > : std::true_type {};
+
 template <class Solver>
 class Fixed_pattern_system
 {
@@ -47,31 +59,44 @@ class Fixed_pattern_system
 public:
   typedef Eigen::SparseMatrix<double> Sparse_matrix;
 
+  /// `pattern`: compressed, structurally symmetric, with every diagonal entry; it must outlive the system.
   Fixed_pattern_system(const Solver& solver, const Sparse_matrix& pattern, const char* name)
-    : solver_(solver), name_(name), values_(pattern)
+    : solver_(solver), name_(name), pattern_(pattern), values_(std::size_t(pattern.nonZeros()), 0.),
+      diagonal_(std::size_t(pattern.rows()))
   {
-    const int n = int(pattern.rows());
-    matrix_ = Matrix(n, n);
-    for(int c = 0; c < pattern.outerSize(); ++c)
-      for(Sparse_matrix::InnerIterator it(pattern, c); it; ++it) matrix_.add_coef(it.row(), it.col(), 1.);
-    const auto& stored = matrix_.eigen_object(); // builds the solver's matrix once
-    for(int c = 0; c < stored.outerSize(); ++c)
-      for(typename std::decay_t<decltype(stored)>::InnerIterator it(stored, c); it; ++it)
-        source_.push_back(position(it.row(), it.col()));
-    lower_only_ = Eigen::Index(source_.size()) < values_.nonZeros();
+    for(Eigen::Index i = 0; i < pattern.rows(); ++i) diagonal_[std::size_t(i)] = int(position(i, i));
+    if constexpr(!Has_factor_rows<Solver>::value) {
+      const int n = int(pattern.rows());
+      matrix_ = Matrix(n, n);
+      for(int c = 0; c < pattern.outerSize(); ++c)
+        for(Sparse_matrix::InnerIterator it(pattern, c); it; ++it) matrix_.add_coef(it.row(), it.col(), 1.);
+      const auto& stored = matrix_.eigen_object(); // builds the solver's matrix once
+      for(int c = 0; c < stored.outerSize(); ++c)
+        for(typename std::decay_t<decltype(stored)>::InnerIterator it(stored, c); it; ++it)
+          source_.push_back(int(position(it.row(), it.col())));
+      lower_only_ = Eigen::Index(source_.size()) < pattern.nonZeros();
+    }
   }
 
-  /// The matrix in the pattern given at construction: write its values, then call `solve()`.
-  Sparse_matrix& matrix() { return values_; }
-  const Sparse_matrix& matrix() const { return values_; }
-  /// Where entry (i, j) lives in `matrix().valuePtr()`.
+  /// The values of the matrix, by rows: write them (entry (i, j) at `position(i, j)`), then call `solve()`.
+  double* values() { return values_.data(); }
+  const double* values() const { return values_.data(); }
+  /// Where entry (i, j) lives in `values()`: row i holds the entries of the pattern's column i.
   Eigen::Index position(Eigen::Index i, Eigen::Index j) const
   {
-    const auto* begin = values_.innerIndexPtr() + values_.outerIndexPtr()[j];
-    const auto* end = values_.innerIndexPtr() + values_.outerIndexPtr()[j + 1];
-    const auto* it = std::lower_bound(begin, end, i);
-    if(it == end || *it != i) throw std::logic_error("Fixed_pattern_system: entry outside the pattern");
-    return Eigen::Index(it - values_.innerIndexPtr());
+    const int* begin = pattern_.innerIndexPtr() + pattern_.outerIndexPtr()[i];
+    const int* end = pattern_.innerIndexPtr() + pattern_.outerIndexPtr()[i + 1];
+    const int* it = sorted_lower_bound(begin, end, int(j));
+    if(it == end || *it != j) throw std::logic_error("Fixed_pattern_system: entry outside the pattern");
+    return Eigen::Index(it - pattern_.innerIndexPtr());
+  }
+  Eigen::Index diagonal_position(Eigen::Index i) const { return diagonal_[std::size_t(i)]; }
+  /// A copy of the matrix, column-major (for tests and diagnostics).
+  Sparse_matrix matrix() const
+  {
+    return Sparse_matrix(Eigen::Map<const Eigen::SparseMatrix<double, Eigen::RowMajor> >(
+        pattern_.rows(), pattern_.cols(), pattern_.nonZeros(), pattern_.outerIndexPtr(), pattern_.innerIndexPtr(),
+        values_.data()));
   }
   /// True if the solver's matrix type stores only the lower triangle (a symmetric solver).
   bool stores_lower_triangle_only() const { return lower_only_; }
@@ -79,10 +104,16 @@ public:
   /// Solves `matrix() x = b` for each column of `b`; `x` holds the previous solution on input.
   void solve(const Eigen::MatrixXd& b, Eigen::MatrixXd& x)
   {
-    auto& stored = matrix_.eigen_object();
-    for(std::size_t k = 0; k < source_.size(); ++k) stored.valuePtr()[k] = values_.valuePtr()[source_[k]];
-    typename Solver::NT d;
-    if(!solver_.factor(matrix_, d)) fail("factorization");
+    if constexpr(Has_factor_rows<Solver>::value) {
+      if(!solver_.factor_rows(pattern_.rows(), pattern_.outerIndexPtr(), pattern_.innerIndexPtr(), values_.data(),
+                              diagonal_.data()))
+        fail("factorization");
+    } else {
+      auto& stored = matrix_.eigen_object();
+      for(std::size_t k = 0; k < source_.size(); ++k) stored.valuePtr()[k] = values_[std::size_t(source_[k])];
+      typename Solver::NT d;
+      if(!solver_.factor(matrix_, d)) fail("factorization");
+    }
     if constexpr(Has_solve_columns<Solver>::value) {
       if(!solver_.solve_columns(b, x)) fail("solve");
       if(!x.allFinite()) fail("solve (non-finite solution)");
@@ -118,9 +149,11 @@ private:
 
   Solver solver_;
   std::string name_;
-  Sparse_matrix values_;
-  Matrix matrix_{1, 1};
-  std::vector<Eigen::Index> source_; // storage index in the solver's matrix -> in values_
+  const Sparse_matrix& pattern_;
+  std::vector<double> values_;
+  std::vector<int> diagonal_;       // position of (i, i) in values_
+  Matrix matrix_{1, 1};             // other solvers only: their own matrix,
+  std::vector<int> source_;         // and for each of its stored values, its position in values_
   bool lower_only_ = false;
 };
 
