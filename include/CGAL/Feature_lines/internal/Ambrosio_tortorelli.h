@@ -73,7 +73,8 @@ public:
   Ambrosio_tortorelli(const Geometry& g, const Eigen::MatrixXd& u0, const Canyon_parameters& p,
                       const USolver& u_solver, const ZSolver& z_solver)
     : g_(g), p_(p), u0_(u0), u_(u0), z_(Eigen::VectorXd::Ones(Eigen::Index(g.number_of_vertices()))),
-      u_system_(u_solver, g.stiffness, "u-system (3.10)"), z_system_(z_solver, g.stiffness, "z-system (3.11)")
+      u_system_(u_solver, g.stiffness, values_, "u-system (3.10)"),
+      z_system_(z_solver, g.stiffness, values_, "z-system (3.11)")
   {
     p_.check();
     if(u0.rows() != Eigen::Index(g.number_of_vertices()) || u0.cols() < 1)
@@ -106,9 +107,20 @@ public:
   const Eigen::VectorXd& canyon() const { return z_; }
   const Eigen::MatrixXd& measure() const { return u0_; }
   std::size_t number_of_iterations() const { return iterations_; }
-  /// Copies of the matrices of the last iteration, in the 1-ring pattern (for tests and diagnostics).
-  Sparse_matrix u_matrix() const { return u_system_.matrix(); }
-  Sparse_matrix z_matrix() const { return z_system_.matrix(); }
+  /// The matrices of (3.10) and (3.11) for the current u and z, in the 1-ring pattern (for tests and
+  /// diagnostics; the iterations assemble them in one shared array).
+  Sparse_matrix u_matrix() const
+  {
+    std::vector<double> a(values_.size());
+    assemble_u(a.data());
+    return u_system_.matrix(a.data());
+  }
+  Sparse_matrix z_matrix() const
+  {
+    std::vector<double> a(values_.size());
+    assemble_z(a.data());
+    return z_system_.matrix(a.data());
+  }
   const Canyon_parameters& parameters() const { return p_; }
   const Step_timings& timings() const { return timings_; }
 
@@ -149,24 +161,34 @@ private:
   void solve_u()
   {
     auto start = Clock::now();
-    double* A = u_system_.values();
-    const double bt = p_.beta * p_.time_step, gt = p_.gamma * p_.time_step;
+    assemble_u(u_system_.values());
+    const double gt = p_.gamma * p_.time_step;
     u_rhs_ = u_ + gt * u0_;
-    if(p_.discretization == Smoothing_discretization::PAPER) {
-      assemble_paper_u(A, bt);
-      parallel_for_each_index(u_rhs_.rows(), [&](std::ptrdiff_t i) { A[u_system_.diagonal_position(i)] += 1. + gt; });
-    } else {
-      assemble_symmetric_u(A, bt);
+    if(p_.discretization == Smoothing_discretization::SYMMETRIC)
       parallel_for_each_index(u_rhs_.rows(), [&](std::ptrdiff_t i) {
         const double m = g_.mixed_area[std::size_t(i)];
         if(m > 0) u_rhs_.row(i) *= m;
-        A[u_system_.diagonal_position(i)] += (m > 0 ? m : 1.) * (1. + gt); // a vertex without area keeps (3.10)'s identity row
       });
-    }
     timings_.u_assembly += seconds_since(start);
     start = Clock::now();
     u_system_.solve(u_rhs_, u_);
     timings_.u_solve += seconds_since(start);
+  }
+
+  // The matrix of (3.10) with the current z, into A.
+  void assemble_u(double* A) const
+  {
+    const double bt = p_.beta * p_.time_step, gt = p_.gamma * p_.time_step;
+    if(p_.discretization == Smoothing_discretization::PAPER) {
+      assemble_paper_u(A, bt);
+      parallel_for_each_index(z_.size(), [&](std::ptrdiff_t i) { A[u_system_.diagonal_position(i)] += 1. + gt; });
+    } else {
+      assemble_symmetric_u(A, bt);
+      parallel_for_each_index(z_.size(), [&](std::ptrdiff_t i) {
+        const double m = g_.mixed_area[std::size_t(i)];
+        A[u_system_.diagonal_position(i)] += (m > 0 ? m : 1.) * (1. + gt); // a vertex without area keeps (3.10)'s identity row
+      });
+    }
   }
 
   // Every loop below is a gather: vertex i writes only the entries of row i (A's values are kept
@@ -175,7 +197,7 @@ private:
 
   // (3.10): a_ij = δ_ij(1 + γΔt) + βΔt [ z_i²/A_M(i) K_ij - 2 z_i/A(i)² ⟨G_z(i), Σ_{T∋i,j} |T| ∇φ_jT⟩ ],
   // with K the cotangent stiffness (K_ii = Σ w_ij, K_ij = -w_ij) and G_z(i) = Σ_{T∋i} |T| ∇z|_T.
-  void assemble_paper_u(double* A, double bt)
+  void assemble_paper_u(double* A, double bt) const
   {
     // K is symmetric bit for bit, so its value k in column i is K_ij as well as K_ji.
     const Sparse_matrix& K = g_.stiffness;
@@ -197,7 +219,7 @@ private:
 
   // Symmetric variant: βΔt K(z²) with K(z²)_ij = Σ_T z̄_T² |T| ∇φ_i·∇φ_j (z̄_T² = mean of z² on T),
   // i.e. the cotangent stiffness with per-face weights; the mass is lumped (diag A_M).
-  void assemble_symmetric_u(double* A, double bt)
+  void assemble_symmetric_u(double* A, double bt) const
   {
     std::fill(A, A + g_.stiffness.nonZeros(), 0.);
     parallel_for_each_index(z_.size(), [&](std::ptrdiff_t i) {
@@ -221,17 +243,12 @@ private:
   void solve_z()
   {
     auto start = Clock::now();
-    double* A = z_system_.values();
-    const double at = p_.alpha * p_.time_step, bt = p_.beta * p_.time_step;
-    const Sparse_matrix& K = g_.stiffness;
-    parallel_for_each_index(K.nonZeros(), [&](std::ptrdiff_t k) { A[k] = p_.epsilon * at * K.valuePtr()[k]; });
-    const Eigen::VectorXd grad2 = squared_gradient_norm(u_);
+    assemble_z(z_system_.values());
+    const double at = p_.alpha * p_.time_step;
     z_rhs_.resize(z_.size(), 1);
     parallel_for_each_index(z_.size(), [&](std::ptrdiff_t i) {
       const double m = g_.mixed_area[std::size_t(i)];
-      const double w = m > 0 ? m : 1.; // a vertex without area keeps the unscaled row of (3.11)
-      A[z_system_.diagonal_position(i)] += w * (1. + at / p_.epsilon + (m > 0 ? bt * grad2[i] : 0.));
-      z_rhs_(i, 0) = w * (z_[i] + at / p_.epsilon);
+      z_rhs_(i, 0) = (m > 0 ? m : 1.) * (z_[i] + at / p_.epsilon);
     });
     z_column_ = z_;
     timings_.z_assembly += seconds_since(start);
@@ -241,11 +258,26 @@ private:
     timings_.z_solve += seconds_since(start);
   }
 
+  // The matrix of (3.11) with the current u and z, into A.
+  void assemble_z(double* A) const
+  {
+    const double at = p_.alpha * p_.time_step, bt = p_.beta * p_.time_step;
+    const Sparse_matrix& K = g_.stiffness;
+    parallel_for_each_index(K.nonZeros(), [&](std::ptrdiff_t k) { A[k] = p_.epsilon * at * K.valuePtr()[k]; });
+    const Eigen::VectorXd grad2 = squared_gradient_norm(u_);
+    parallel_for_each_index(z_.size(), [&](std::ptrdiff_t i) {
+      const double m = g_.mixed_area[std::size_t(i)];
+      const double w = m > 0 ? m : 1.; // a vertex without area keeps the unscaled row of (3.11)
+      A[z_system_.diagonal_position(i)] += w * (1. + at / p_.epsilon + (m > 0 ? bt * grad2[i] : 0.));
+    });
+  }
+
   const Geometry& g_;
   Canyon_parameters p_;
   Eigen::MatrixXd u0_, u_;
   Eigen::VectorXd z_;
   Eigen::MatrixXd u_rhs_, z_rhs_, z_column_; // reused across iterations
+  std::vector<double> values_; // the matrix of the system being solved: u's, then z's
   Fixed_pattern_system<USolver> u_system_;
   Fixed_pattern_system<ZSolver> z_system_;
   std::vector<std::array<int, 9> > face_pos_; // (corner a, corner b) -> value index

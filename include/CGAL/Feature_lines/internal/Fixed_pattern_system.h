@@ -5,8 +5,9 @@
 // pattern is built once, values are refilled in place, and the system is solved through a
 // model of CGAL's `SparseLinearAlgebraWithFactorTraits_d` (e.g. `CGAL::Eigen_solver_traits`),
 // starting from the previous solution when the Eigen solver is iterative. The values are kept by
-// rows in the pattern of the stiffness matrix (no copy of it); the package's own solver reads them
-// there, and any other solver gets its own matrix, refreshed before each solve.
+// rows in the pattern of the stiffness matrix (no copy of it), in an array that systems solved one
+// after the other can share; the package's own solver reads them there, and any other solver gets
+// its own matrix, refreshed before each solve.
 
 #ifndef CGAL_FEATURE_LINES_INTERNAL_FIXED_PATTERN_SYSTEM_H
 #define CGAL_FEATURE_LINES_INTERNAL_FIXED_PATTERN_SYSTEM_H
@@ -59,11 +60,13 @@ class Fixed_pattern_system
 public:
   typedef Eigen::SparseMatrix<double> Sparse_matrix;
 
-  /// `pattern`: compressed, structurally symmetric, with every diagonal entry; it must outlive the system.
-  Fixed_pattern_system(const Solver& solver, const Sparse_matrix& pattern, const char* name)
-    : solver_(solver), name_(name), pattern_(pattern), values_(std::size_t(pattern.nonZeros()), 0.),
-      diagonal_(std::size_t(pattern.rows()))
+  /// `pattern`: compressed, structurally symmetric, with every diagonal entry. `values`: the matrix's
+  /// values, written before each `solve()` (resized here). Both must outlive the system.
+  Fixed_pattern_system(const Solver& solver, const Sparse_matrix& pattern, std::vector<double>& values,
+                       const char* name)
+    : solver_(solver), name_(name), pattern_(pattern), values_(values), diagonal_(std::size_t(pattern.rows()))
   {
+    values_.resize(std::size_t(pattern.nonZeros()), 0.);
     for(Eigen::Index i = 0; i < pattern.rows(); ++i) diagonal_[std::size_t(i)] = int(position(i, i));
     if constexpr(!Has_factor_rows<Solver>::value) {
       const int n = int(pattern.rows());
@@ -91,17 +94,17 @@ public:
     return Eigen::Index(it - pattern_.innerIndexPtr());
   }
   Eigen::Index diagonal_position(Eigen::Index i) const { return diagonal_[std::size_t(i)]; }
-  /// A copy of the matrix, column-major (for tests and diagnostics).
-  Sparse_matrix matrix() const
+  /// The matrix with the values `values` (laid out as `values()`), column-major (for tests and diagnostics).
+  Sparse_matrix matrix(const double* values) const
   {
     return Sparse_matrix(Eigen::Map<const Eigen::SparseMatrix<double, Eigen::RowMajor> >(
         pattern_.rows(), pattern_.cols(), pattern_.nonZeros(), pattern_.outerIndexPtr(), pattern_.innerIndexPtr(),
-        values_.data()));
+        values));
   }
   /// True if the solver's matrix type stores only the lower triangle (a symmetric solver).
   bool stores_lower_triangle_only() const { return lower_only_; }
 
-  /// Solves `matrix() x = b` for each column of `b`; `x` holds the previous solution on input.
+  /// Solves A x = b, A with the values in `values()`, for each column of `b`; `x` holds the previous solution on input.
   void solve(const Eigen::MatrixXd& b, Eigen::MatrixXd& x)
   {
     if constexpr(Has_factor_rows<Solver>::value) {
@@ -150,7 +153,7 @@ private:
   Solver solver_;
   std::string name_;
   const Sparse_matrix& pattern_;
-  std::vector<double> values_;
+  std::vector<double>& values_;
   std::vector<int> diagonal_;       // position of (i, i) in values_
   Matrix matrix_{1, 1};             // other solvers only: their own matrix,
   std::vector<int> source_;         // and for each of its stored values, its position in values_
