@@ -60,7 +60,7 @@ void run(const std::string& name, const Mesh& m)
       at(g, u0, FL::internal::Canyon_parameters(), FL::Default_smoothing_solver(), FL::Default_canyon_solver());
   const double t_setup = since(t);
   t = Clock::now();
-  const int iterations = 20;
+  const int iterations = int(FL::internal::default_number_of_iterations);
   for(int i = 0; i < iterations; ++i) at.step();
   const double t_iteration = since(t) / iterations;
   const FL::internal::Step_timings split = at.timings();

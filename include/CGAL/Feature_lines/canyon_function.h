@@ -123,13 +123,16 @@ void write_rows(const Geometry& g, const Values& values, VertexMap map)
   }
 }
 
+// 10 steps of Δt = 0.002 (Canyon_parameters): see there.
+constexpr unsigned default_number_of_iterations = 10;
+
 // Runs the iterations until number_of_iterations, the tolerance on max|Δz|, or the visitor stops.
 template <class AT, class NP>
 void iterate(AT& at, const NP& np)
 {
   using parameters::choose_parameter;
   using parameters::get_parameter;
-  const unsigned n = choose_parameter(get_parameter(np, CGAL::internal_np::number_of_iterations), 20u);
+  const unsigned n = choose_parameter(get_parameter(np, CGAL::internal_np::number_of_iterations), default_number_of_iterations);
   const double tol = choose_parameter(get_parameter(np, internal_np::convergence_tolerance), 0.);
   if(!(tol >= 0)) throw std::invalid_argument("CGAL::Feature_lines: convergence_tolerance must be >= 0");
   auto visitor = choose_parameter(get_parameter(np, CGAL::internal_np::visitor),
@@ -231,8 +234,8 @@ private:
  *   \cgalParamNBegin{gamma} \cgalParamDescription{γ, fidelity of u to u0} \cgalParamType{double > 0} \cgalParamDefault{0.5} \cgalParamNEnd
  *   \cgalParamNBegin{epsilon} \cgalParamDescription{ε, width of the transition of z around Γ, in internal length units}
  *     \cgalParamType{double > 0} \cgalParamDefault{0.5} \cgalParamNEnd
- *   \cgalParamNBegin{time_step} \cgalParamDescription{Δt of the semi-implicit scheme} \cgalParamType{double > 0} \cgalParamDefault{0.001} \cgalParamNEnd
- *   \cgalParamNBegin{number_of_iterations} \cgalParamDescription{maximum number of iterations} \cgalParamType{unsigned int} \cgalParamDefault{20} \cgalParamNEnd
+ *   \cgalParamNBegin{time_step} \cgalParamDescription{Δt of the semi-implicit scheme} \cgalParamType{double > 0} \cgalParamDefault{0.002} \cgalParamNEnd
+ *   \cgalParamNBegin{number_of_iterations} \cgalParamDescription{maximum number of iterations} \cgalParamType{unsigned int} \cgalParamDefault{10} \cgalParamNEnd
  *   \cgalParamNBegin{convergence_tolerance} \cgalParamDescription{stop when \f$\max_i|z_i^{n+1}-z_i^n|\f$ is at most this}
  *     \cgalParamType{double >= 0} \cgalParamDefault{0 (run all iterations)} \cgalParamNEnd
  *   \cgalParamNBegin{visitor} \cgalParamDescription{called after every iteration as `visitor(iteration, max_change)`; returning `false` stops}

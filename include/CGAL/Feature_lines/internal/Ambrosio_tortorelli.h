@@ -36,7 +36,9 @@ namespace internal {
 
 struct Canyon_parameters
 {
-  double alpha = 0.2, beta = 0.18, gamma = 0.5, epsilon = 0.5, time_step = 0.001;
+  // Δt = 0.002 with 10 iterations (the same pseudo-time as 20 of 0.001, half the solves): mean F1 on the
+  // quality benchmark equal on clean meshes and up to +.2 under noise (benchmark/README.md, "Iterations").
+  double alpha = 0.2, beta = 0.18, gamma = 0.5, epsilon = 0.5, time_step = 0.002;
   Smoothing_discretization discretization = Smoothing_discretization::PAPER;
 
   void check() const
