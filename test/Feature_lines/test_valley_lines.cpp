@@ -375,6 +375,64 @@ TEST(ValleyLines, SameLinesWithOneAndSeveralThreads) // the fits run in parallel
 
 // ---- degenerate input and bad parameters ----------------------------------------------------
 
+namespace {
+
+// Chains of nodes 0.1 apart (h = 0.1) through the given corner points.
+std::pair<FL::internal::Valley_graph, std::vector<std::size_t> > chain_through(const std::vector<FL::internal::Vec3>& corners)
+{
+  FL::internal::Valley_graph vg;
+  std::vector<std::size_t> c;
+  for(std::size_t k = 0; k + 1 < corners.size(); ++k) {
+    const int steps = int(std::lround((corners[k + 1] - corners[k]).norm() / 0.1));
+    for(int i = (k == 0 ? 0 : 1); i <= steps; ++i) {
+      FL::internal::Valley_graph::Node n{};
+      n.point = corners[k] + (corners[k + 1] - corners[k]) * (double(i) / steps);
+      vg.nodes.push_back(n);
+      vg.adjacency.emplace_back();
+      c.push_back(vg.nodes.size() - 1);
+    }
+  }
+  if((corners.front() - corners.back()).norm() == 0.) c.back() = c.front(); // closed
+  return {vg, c};
+}
+
+} // namespace
+
+TEST(ValleyLines, ChainsAreSplitAtCornersOnly)
+{
+  using FL::internal::Vec3;
+  const double h = 0.1;
+  { // an L: two pieces sharing the corner node
+    auto [vg, c] = chain_through({Vec3(0, 0, 0), Vec3(2, 0, 0), Vec3(2, 2, 0)});
+    const auto pieces = FL::internal::split_at_corners(vg, c, h);
+    ASSERT_EQ(pieces.size(), 2u);
+    EXPECT_EQ(pieces[0].back(), pieces[1].front());
+    EXPECT_NEAR((vg.nodes[pieces[0].back()].point - Vec3(2, 0, 0)).norm(), 0., 1e-12);
+  }
+  { // a square loop: its four sides
+    auto [vg, c] = chain_through({Vec3(0, 0, 0), Vec3(2, 0, 0), Vec3(2, 2, 0), Vec3(0, 2, 0), Vec3(0, 0, 0)});
+    const auto pieces = FL::internal::split_at_corners(vg, c, h);
+    ASSERT_EQ(pieces.size(), 4u);
+    for(const auto& p : pieces) EXPECT_NEAR((vg.nodes[p.front()].point - vg.nodes[p.back()].point).norm(), 2., 1e-9);
+  }
+  { // a zigzag of one edge's amplitude along a straight line, and a 45° bend: one piece
+    std::vector<Vec3> zigzag;
+    for(int i = 0; i <= 20; ++i) zigzag.emplace_back(0.2 * i, (i % 2) * 0.1, 0);
+    zigzag.emplace_back(4 + 2, 2, 0);
+    auto [vg, c] = chain_through(zigzag);
+    EXPECT_EQ(FL::internal::split_at_corners(vg, c, h).size(), 1u);
+  }
+  { // a circle of radius 10 h, closed: unchanged
+    std::vector<Vec3> circle;
+    for(int i = 0; i <= 60; ++i) circle.emplace_back(std::cos(i * CGAL_PI / 30), std::sin(i * CGAL_PI / 30), 0);
+    circle.back() = circle.front();
+    auto [vg, c] = chain_through(circle);
+    const auto pieces = FL::internal::split_at_corners(vg, c, h);
+    ASSERT_EQ(pieces.size(), 1u);
+    EXPECT_EQ(pieces[0], c);
+  }
+}
+
 TEST(ValleyLines, NoRoiGivesNoLines)
 {
   Mesh m = sphere();

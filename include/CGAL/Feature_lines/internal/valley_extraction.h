@@ -23,6 +23,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <numeric>
 #include <stdexcept>
@@ -695,6 +696,87 @@ inline void prune_spurs(Valley_graph& vg, double spur, double h)
   }
 }
 
+// ---- corners ----------------------------------------------------------------------------
+
+// Splits chain `c` where it turns by more than 70° (a corner where two creases meet, e.g. when
+// the third crease of a cube corner has a gap there): the turn at a node is measured between
+// the chords to the points 4 and 8 mean edge lengths before and after it (above the limit at both),
+// so that the zigzag of a line along mesh edges or through noise does not count; of consecutive
+// nodes above the limit the sharpest is taken. On the quality benchmark: the clean irregular cube
+// gives 12 lines for its 12 edges (11 without), a noisy sphere contour still 1 line.
+inline std::vector<std::vector<std::size_t> > split_at_corners(const Valley_graph& vg, const std::vector<std::size_t>& c,
+                                                               double h)
+{
+  const bool closed = c.size() > 3 && c.front() == c.back();
+  const std::size_t n = closed ? c.size() - 1 : c.size(); // distinct nodes
+  auto point = [&](std::ptrdiff_t k) -> const Vec3& {
+    return vg.nodes[c[std::size_t(closed ? (k % std::ptrdiff_t(n) + std::ptrdiff_t(n)) % std::ptrdiff_t(n) : k)]].point;
+  };
+  // Index reached by walking from k (direction step) until the arc is `length` long (on a loop it may
+  // be negative or past the end: point() wraps it); `none` past an open end.
+  const std::ptrdiff_t none = std::numeric_limits<std::ptrdiff_t>::min();
+  auto walk = [&](std::ptrdiff_t k, std::ptrdiff_t step, double length) {
+    double arc = 0.;
+    for(std::ptrdiff_t j = k; std::size_t(std::abs(j - k)) < n; j += step) {
+      const std::ptrdiff_t next = j + step;
+      if(!closed && (next < 0 || next >= std::ptrdiff_t(n))) return none;
+      arc += (point(next) - point(j)).norm();
+      if(arc >= length) return next;
+    }
+    return none;
+  };
+  const double cos_limit = std::cos(70. * CGAL_PI / 180.);
+  // Cosine of the turn at k between the chords to the points `length` before and after; 2 if not measured.
+  auto turn_at = [&](std::size_t k, double length) {
+    const std::ptrdiff_t b = walk(std::ptrdiff_t(k), -1, length), f = walk(std::ptrdiff_t(k), 1, length);
+    if(b == none || f == none) return 2.;
+    const Vec3 in = point(std::ptrdiff_t(k)) - point(b), out = point(f) - point(std::ptrdiff_t(k));
+    const double l = in.norm() * out.norm();
+    return l > 0 ? in.dot(out) / l : 2.;
+  };
+  // A corner turns at both scales, 4 and 8 mean edge lengths; a wiggle of a noisy line only at the first.
+  std::vector<double> turn(n, 2.);
+  for(std::size_t k = closed ? 0 : 1; k + (closed ? 0 : 1) < n; ++k)
+    if((turn[k] = turn_at(k, 4. * h)) < cos_limit) {
+      const double wide = turn_at(k, 8. * h); // not measured (2) near the end of a short line: no veto
+      if(wide < 2. && wide >= cos_limit) turn[k] = 2.;
+    }
+  auto sharp = [&](std::size_t k) { return turn[k] < cos_limit; };
+  std::vector<std::size_t> corners; // the sharpest node of each run of nodes turning more than 70°
+  for(std::size_t k = 0; k < n;) {
+    if(!sharp(k)) { ++k; continue; }
+    std::size_t best = k;
+    for(; k < n && sharp(k); ++k) if(turn[k] < turn[best]) best = k;
+    corners.push_back(best);
+  }
+  if(closed && corners.size() > 1 && sharp(0) && sharp(n - 1)) { // one run across the loop's start
+    if(turn[corners.back()] < turn[corners.front()]) corners.front() = corners.back();
+    corners.pop_back();
+    std::sort(corners.begin(), corners.end());
+  }
+  if(corners.empty()) return {c};
+  std::vector<std::vector<std::size_t> > pieces;
+  if(!closed) {
+    std::size_t start = 0;
+    for(std::size_t k : corners) {
+      pieces.emplace_back(c.begin() + std::ptrdiff_t(start), c.begin() + std::ptrdiff_t(k) + 1);
+      start = k;
+    }
+    pieces.emplace_back(c.begin() + std::ptrdiff_t(start), c.end());
+    return pieces;
+  }
+  for(std::size_t i = 0; i < corners.size(); ++i) { // a loop: from each corner to the next
+    const std::size_t from = corners[i], to = corners[(i + 1) % corners.size()];
+    std::vector<std::size_t> piece{c[from]};
+    for(std::size_t k = (from + 1) % n;; k = (k + 1) % n) {
+      piece.push_back(c[k]);
+      if(k == to) break;
+    }
+    pieces.push_back(piece);
+  }
+  return pieces;
+}
+
 // ---- the whole of §4 -------------------------------------------------------------------
 
 inline void check_canyon_values(const std::vector<double>& z, std::size_t n, const char* function)
@@ -746,12 +828,13 @@ std::vector<std::vector<Vec3> > extract_valley_polylines(const Discrete_geometry
   for(const auto& c : chain_polylines(vg))
     if(saliency(vg, c, h) >= o.saliency_threshold)
       for(std::size_t k = 0; k + 1 < c.size(); ++k) kept.add_segment(c[k], c[k + 1]);
-  for(const auto& c : chain_polylines(kept)) {
-    std::vector<Vec3> line;
-    for(std::size_t n : c) line.push_back(kept.nodes[n].point);
-    lines.push_back(line);
-    if(saliency_out) saliency_out->push_back(saliency(kept, c, h));
-  }
+  for(const auto& chain : chain_polylines(kept))
+    for(const auto& c : split_at_corners(kept, chain, h)) {
+      std::vector<Vec3> line;
+      for(std::size_t n : c) line.push_back(kept.nodes[n].point);
+      lines.push_back(line);
+      if(saliency_out) saliency_out->push_back(saliency(kept, c, h));
+    }
   return lines;
 }
 
