@@ -556,7 +556,9 @@ struct Tool_run
 
 Tool_run run_tool(const std::string& input, const std::string& output, const std::string& options = "")
 {
-  const std::string err = testing::TempDir() + "fl_rob_stderr.txt";
+  // One file per test: ctest runs the tests of this file in parallel processes.
+  const std::string err = testing::TempDir() + "fl_rob_stderr_" +
+                          testing::UnitTest::GetInstance()->current_test_info()->name() + ".txt";
   const int status = std::system((std::string(FEATURE_LINES_TOOL) + " " + input + " -o " + output + " --quiet " +
                                   options + " 2> " + err + " > /dev/null").c_str());
   Tool_run r;
