@@ -191,6 +191,15 @@ TEST(Canyon, BlockKrylovSolvesEveryColumnToTheTolerance)
     FL::internal::Csr_matrix csr_loose;
     csr_loose.assign(loose);
     for(Eigen::Index i = 0; i < n; i += 997) EXPECT_EQ(csr_loose.row_times(i, x, 0), csr.row_times(i, x, 0));
+    // The product of a row with all columns at once (the solvers' passes) gives each column's bits.
+    for(Eigen::Index k = 1; k <= 5; ++k) {
+      const Eigen::MatrixXd xk = Eigen::MatrixXd::Random(n, k);
+      std::vector<double> all(static_cast<std::size_t>(k));
+      for(Eigen::Index i = 0; i < n; i += 499) {
+        csr.row_times_all(i, xk, all.data());
+        for(Eigen::Index c = 0; c < k; ++c) EXPECT_EQ(all[std::size_t(c)], csr.row_times(i, xk, c)) << k << " columns";
+      }
+    }
     // Too few iterations: reported, not returned as converged.
     Eigen::MatrixXd y = Eigen::MatrixXd::Zero(n, 3);
     EXPECT_FALSE(symmetric ? krylov.conjugate_gradient(csr, b, y, 1e-14, 1) : krylov.bicgstab(csr, b, y, 1e-14, 1));

@@ -29,7 +29,7 @@ namespace Feature_lines {
  *
  * It solves with conjugate gradients (symmetric systems) or BiCGSTAB (the paper's u-system),
  * preconditioned by the diagonal and started from the previous solution, to a relative residual
- * of `tolerance()` (default \f$10^{-6}\f$); several right-hand sides share each pass over the
+ * of `tolerance()` (default \f$10^{-5}\f$); several right-hand sides share each pass over the
  * matrix (`solve_columns()`), and the loops run in parallel with TBB, with results that do not
  * depend on the number of threads. If that does not converge within `max_krylov_iterations()`
  * iterations, it switches for the rest of its life to `Eigen::SimplicialLDLT` (symmetric) or
@@ -52,6 +52,8 @@ public:
   bool is_symmetric() const { return state_->symmetric; }
   /// true once the solver has switched to a factorization.
   bool uses_factorization() const { return state_->direct; }
+  /// Krylov iterations done so far by this solver and its copies (for the benchmarks).
+  std::size_t krylov_iterations() const { return state_->krylov.total_iterations(); }
   void set_tolerance(double t) { state_->tolerance = t; }
   double tolerance() const { return state_->tolerance; }
   void set_max_krylov_iterations(int n) { state_->max_iterations = n; }
@@ -140,9 +142,10 @@ private:
   struct State
   {
     bool symmetric = true, direct = false;
-    // 1e-6: far below the change of u and z per iteration (1e-3 to 1e-2); the quality benchmark's F1
-    // is the same to 3 decimals on fandisk and anchor at 1e-8, 1e-6 and 1e-5, with fewer iterations.
-    double tolerance = 1e-6;
+    // 1e-5: two orders below the change of u and z per iteration (1e-3 to 1e-2). On the quality
+    // benchmark (20 CAD and generated rows, contours, colours) F1 moves by at most .003 from 1e-6,
+    // with 40% fewer Krylov iterations (benchmark/README.md).
+    double tolerance = 1e-5;
     int max_iterations = 200;
     const EigenType* matrix = nullptr; // the matrix to factorize: the caller's, or `copy`
     EigenType copy;

@@ -89,6 +89,19 @@ public:
     return s;
   }
 
+  /// Row i of A times every column of x, into `out` (x.cols() values): one pass over the row serves
+  /// all columns, each summed in the same order as `row_times()`, hence the same bits.
+  void row_times_all(Eigen::Index i, const Eigen::MatrixXd& x, double* out) const
+  {
+    switch(x.cols()) {
+    case 1: out[0] = row_times(i, x, 0); return;
+    case 2: row_times_fixed<2>(i, x, out); return;
+    case 3: row_times_fixed<3>(i, x, out); return;
+    default:
+      for(Eigen::Index c = 0; c < x.cols(); ++c) out[c] = row_times(i, x, c);
+    }
+  }
+
   /// The same matrix in column-major order (for a factorization).
   Csc column_major() const
   {
@@ -97,6 +110,20 @@ public:
   }
 
 private:
+  template <int K>
+  void row_times_fixed(Eigen::Index i, const Eigen::MatrixXd& x, double* out) const
+  {
+    const double* x0 = x.data();
+    const Eigen::Index n = x.rows();
+    double s[K] = {};
+    for(int k = row_start_[i]; k < row_start_[i + 1]; ++k) {
+      const double a = value_[k];
+      const double* xj = x0 + column_[k];
+      for(int c = 0; c < K; ++c) s[c] += a * xj[c * n];
+    }
+    for(int c = 0; c < K; ++c) out[c] = s[c];
+  }
+
   // Eigen's Jacobi: 1 where the diagonal is 0. `row` null: position k is row k's.
   void invert_diagonal(const int* position, const int* row, std::size_t count)
   {
@@ -163,8 +190,8 @@ public:
     resize(n, k, 3, 4);
     Eigen::MatrixXd &r = w_[0], &z = w_[1], &p = w_[2], &q = w_[3];
     // r = b - A x, z = D^-1 r, p = z; sums (r, z), (r, r), (b, b)
-    run(n, k, 3, [&](Eigen::Index i, Eigen::Index c, double* s) {
-      r(i, c) = b(i, c) - A.row_times(i, x, c);
+    run_product(A, x, 3, [&](Eigen::Index i, Eigen::Index c, double ax, double* s) {
+      r(i, c) = b(i, c) - ax;
       z(i, c) = A.inverse_diagonal(i) * r(i, c);
       p(i, c) = z(i, c);
       s[0] += r(i, c) * z(i, c);
@@ -175,9 +202,9 @@ public:
     std::vector<char> active = not_converged(column_sums(1), scaled(bound, tolerance * tolerance));
     zero_trivial_columns(bound, x, active);
     for(double& t : bound) t *= tolerance * tolerance;
-    for(int it = 0; it < max_iterations && any(active); ++it) {
-      run(n, k, 1, [&](Eigen::Index i, Eigen::Index c, double* s) { // q = A p, (p, q)
-        q(i, c) = A.row_times(i, p, c);
+    for(int it = 0; it < max_iterations && any(active); ++it, ++iterations_) {
+      run_product(A, p, 1, [&](Eigen::Index i, Eigen::Index c, double ap, double* s) { // q = A p, (p, q)
+        q(i, c) = ap;
         s[0] += p(i, c) * q(i, c);
       }, active);
       const std::vector<double> pq = column_sums(0);
@@ -215,8 +242,8 @@ public:
     const Eigen::Index n = A.rows(), k = b.cols();
     resize(n, k, 3, 7);
     Eigen::MatrixXd &r = w_[0], &r_hat = w_[1], &p = w_[2], &v = w_[3], &y = w_[4], &z = w_[5], &t = w_[6];
-    run(n, k, 3, [&](Eigen::Index i, Eigen::Index c, double* s) { // r = r_hat = b - A x, p = v = 0
-      r(i, c) = r_hat(i, c) = b(i, c) - A.row_times(i, x, c);
+    run_product(A, x, 3, [&](Eigen::Index i, Eigen::Index c, double ax, double* s) { // r = r_hat = b - A x, p = v = 0
+      r(i, c) = r_hat(i, c) = b(i, c) - ax;
       p(i, c) = v(i, c) = 0.;
       s[0] += r(i, c) * r(i, c);
       s[1] += b(i, c) * b(i, c);
@@ -227,7 +254,7 @@ public:
     for(double& s : bound) s *= tolerance * tolerance;
     const std::size_t kk = std::size_t(k);
     std::vector<double> rho_old(kk, 1.), alpha(kk, 1.), omega(kk, 1.), beta(kk, 0.);
-    for(int it = 0; it < max_iterations && any(active); ++it) {
+    for(int it = 0; it < max_iterations && any(active); ++it, ++iterations_) {
       for(std::size_t c = 0; c < kk; ++c)
         if(active[c]) {
           if(!(std::abs(rho[c]) > 0) || !(omega[c] != 0)) return false; // breakdown: the caller factorizes
@@ -237,8 +264,8 @@ public:
         p(i, c) = r(i, c) + beta[std::size_t(c)] * (p(i, c) - omega[std::size_t(c)] * v(i, c));
         y(i, c) = A.inverse_diagonal(i) * p(i, c);
       }, active);
-      run(n, k, 1, [&](Eigen::Index i, Eigen::Index c, double* s) { // v = A y, (r_hat, v)
-        v(i, c) = A.row_times(i, y, c);
+      run_product(A, y, 1, [&](Eigen::Index i, Eigen::Index c, double ay, double* s) { // v = A y, (r_hat, v)
+        v(i, c) = ay;
         s[0] += r_hat(i, c) * v(i, c);
       }, active);
       const std::vector<double> rv = column_sums(0);
@@ -251,8 +278,8 @@ public:
         r(i, c) -= alpha[std::size_t(c)] * v(i, c);
         z(i, c) = A.inverse_diagonal(i) * r(i, c);
       }, active);
-      run(n, k, 2, [&](Eigen::Index i, Eigen::Index c, double* s) { // t = A z, (t, s), (t, t)
-        t(i, c) = A.row_times(i, z, c);
+      run_product(A, z, 2, [&](Eigen::Index i, Eigen::Index c, double az, double* s) { // t = A z, (t, s), (t, t)
+        t(i, c) = az;
         s[0] += t(i, c) * r(i, c);
         s[1] += t(i, c) * t(i, c);
       }, active);
@@ -275,6 +302,9 @@ public:
     }
     return !any(active) && x.allFinite();
   }
+
+  /// Krylov iterations done so far, all calls together (for the benchmarks).
+  std::size_t total_iterations() const { return iterations_; }
 
 private:
   static std::vector<double> scaled(std::vector<double> v, double f)
@@ -327,6 +357,27 @@ private:
     });
   }
 
+  // `run()` for a pass that needs A x: row by row, f(i, c, (A x)(i, c), sums of block) for each active
+  // column c, with the row read once for all columns. Each column's sums add up in row order, as in `run()`.
+  template <class F>
+  void run_product(const Csr_matrix& A, const Eigen::MatrixXd& x, int sums, const F& f,
+                   const std::vector<char>& active = {})
+  {
+    const Eigen::Index k = x.cols();
+    sums_ = sums;
+    partial_.assign(std::size_t(blocks_ * k * (std::max)(sums, 1)), 0.);
+    for_each_block(x.rows(), [&](std::ptrdiff_t block, std::ptrdiff_t begin, std::ptrdiff_t end) {
+      std::vector<double> ax(static_cast<std::size_t>(k)), s(static_cast<std::size_t>(3 * k), 0.);
+      for(Eigen::Index i = begin; i < end; ++i) {
+        A.row_times_all(i, x, ax.data());
+        for(Eigen::Index c = 0; c < k; ++c)
+          if(active.empty() || active[std::size_t(c)]) f(i, c, ax[std::size_t(c)], &s[std::size_t(3 * c)]);
+      }
+      for(Eigen::Index c = 0; c < k; ++c)
+        for(int q = 0; q < sums; ++q) partial_[std::size_t((block * k + c) * sums + q)] = s[std::size_t(3 * c + q)];
+    });
+  }
+
   std::vector<double> column_sums(int q) const
   {
     std::vector<double> total(std::size_t(k_), 0.);
@@ -339,6 +390,7 @@ private:
   std::vector<double> partial_;
   Eigen::Index blocks_ = 0, k_ = 0;
   int sums_ = 0;
+  std::size_t iterations_ = 0;
 };
 
 } // namespace internal
