@@ -23,6 +23,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -42,6 +43,24 @@ double peak_rss_mb()
   return double(u.ru_maxrss) / 1024.;
 }
 
+// A field of /proc/self/status in MB (Linux), or -1.
+double status_mb(const std::string& key)
+{
+  std::ifstream status("/proc/self/status");
+  for(std::string line; std::getline(status, line);)
+    if(line.compare(0, key.size(), key) == 0) return std::stod(line.substr(key.size())) / 1024.;
+  return -1.;
+}
+
+// Resets the peak resident size VmHWM to the current size (Linux >= 4.0); false where that is not possible.
+bool reset_peak_rss()
+{
+  std::ofstream clear("/proc/self/clear_refs");
+  clear << "5";
+  clear.flush();
+  return bool(clear);
+}
+
 void run(const std::string& name, const Mesh& m)
 {
   const double rss0 = peak_rss_mb();
@@ -55,9 +74,11 @@ void run(const std::string& name, const Mesh& m)
     u0.row(Eigen::Index(i)) = (0.5 / FL::default_edge_length_unit) * g.vertex_normal[i].transpose();
   const double t_measure = since(t);
   t = Clock::now();
+  FL::Default_smoothing_solver u_solver; // copies share their state: these count the iterations' Krylov steps
+  FL::Default_canyon_solver z_solver;
   FL::internal::Ambrosio_tortorelli<FL::internal::Discrete_geometry<Mesh>, FL::Default_smoothing_solver,
                                     FL::Default_canyon_solver>
-      at(g, u0, FL::internal::Canyon_parameters(), FL::Default_smoothing_solver(), FL::Default_canyon_solver());
+      at(g, u0, FL::internal::Canyon_parameters(), u_solver, z_solver);
   const double t_setup = since(t);
   t = Clock::now();
   const int iterations = int(FL::internal::default_number_of_iterations);
@@ -70,11 +91,14 @@ void run(const std::string& name, const Mesh& m)
   const double t_lines = since(t);
   const double rss_stages = peak_rss_mb();
 
-  // End to end, default parameters, from the loaded mesh to polylines.
+  // End to end, default parameters, from the loaded mesh to polylines, with its own peak memory.
+  const bool peak_reset = reset_peak_rss();
+  const double rss_before = status_mb("VmRSS:");
   t = Clock::now();
   std::vector<std::vector<K::Point_3> > out;
   FL::detect_feature_lines(m, std::back_inserter(out));
   const double t_total = since(t);
+  const double mb_total = peak_reset && rss_before >= 0 ? status_mb("VmHWM:") - rss_before : -1.;
 
   // The same on one thread: the time ratio, and whether the lines are the same.
   std::vector<std::vector<K::Point_3> > out_1;
@@ -101,11 +125,14 @@ void run(const std::string& name, const Mesh& m)
   if(t_ridges >= 0) std::snprintf(ridges, sizeof ridges, "%.2f (%.1fx)", t_ridges, t_ridges / t_total);
 
   auto per_it = [&](double s) { return s / iterations; };
-  std::printf("%-22s %8zu %8zu | %6.3f %6.3f %6.3f | %7.3f (%5.3f %5.3f %5.3f %5.3f) | %6.3f | %7.2f | %7.2f %s | %6zu | %7.0f | %6.3f | %s\n",
+  char mb_e2e[16] = "-";
+  if(mb_total >= 0) std::snprintf(mb_e2e, sizeof mb_e2e, "%.0f", mb_total);
+  std::printf("%-22s %8zu %8zu | %6.3f %6.3f %6.3f | %7.3f (%5.3f %5.3f %5.3f %5.3f) %4.1f %4.1f | %6.3f | %7.2f | %7.2f %s | %6zu | %7.0f %7s | %6.3f | %s\n",
               name.c_str(), std::size_t(m.number_of_vertices()), std::size_t(m.number_of_faces()), t_geometry, t_measure,
               t_setup, t_iteration, per_it(split.u_assembly), per_it(split.u_solve), per_it(split.z_assembly),
-              per_it(split.z_solve), t_lines, t_total, t_total_1, same ? "same" : "DIFFERENT", out.size(),
-              rss_stages - rss0 > 0 ? rss_stages - rss0 : 0., t_sharp, ridges);
+              per_it(split.z_solve), double(u_solver.krylov_iterations()) / iterations,
+              double(z_solver.krylov_iterations()) / iterations, t_lines, t_total, t_total_1, same ? "same" : "DIFFERENT",
+              out.size(), rss_stages - rss0 > 0 ? rss_stages - rss0 : 0., mb_e2e, t_sharp, ridges);
   std::fflush(stdout);
 }
 
@@ -120,9 +147,12 @@ int main(int argc, char** argv)
     if(a == "--loop" && i + 1 < argc) loops = std::stoi(argv[++i]);
     else paths.push_back(a);
   }
-  std::printf("%-22s %8s %8s | %6s %6s %6s | %7s (%5s %5s %5s %5s) | %6s | %7s | %7s %-4s | %6s | %7s | %s | %s\n", "mesh",
-              "|V|", "|F|", "geom", "u0", "setup", "per-it", "u-asm", "u-sol", "z-asm", "z-sol", "lines", "total",
-              "1 thr", "", "#lines", "MB", "detect_sharp_edges s", "Ridges_3 s (ratio to total)");
+  std::printf("%-22s %8s %8s | %6s %6s %6s | %7s (%5s %5s %5s %5s) %4s %4s | %6s | %7s | %7s %-4s | %6s | %7s %7s | %s | %s\n",
+              "mesh", "|V|", "|F|", "geom", "u0", "setup", "per-it", "u-asm", "u-sol", "z-asm", "z-sol", "u-kr", "z-kr",
+              "lines", "total", "1 thr", "", "#lines", "MB", "MB e2e", "detect_sharp_edges s",
+              "Ridges_3 s (ratio to total)");
+  std::printf("(u-kr, z-kr: Krylov iterations per solve; MB: peak growth over the stage run; MB e2e: peak of "
+              "detect_feature_lines above the loaded mesh)\n");
   for(const std::string& path : paths) {
     Mesh m;
     if(!CGAL::IO::read_polygon_mesh(path, m) || !CGAL::is_triangle_mesh(m)) {

@@ -71,18 +71,17 @@ TEST(Canyon, ConstantMeasureIsAFixedPoint)
   }
 }
 
-// (3.8) and (3.9), evaluated vertex by vertex with the operators (3.5) and (3.6), multiplied by Δt.
-TEST(Canyon, EachStepSatisfiesTheDiscreteEquations)
+// (3.8) and (3.9), evaluated vertex by vertex with the operators (3.5) and (3.6), multiplied by Δt,
+// for `steps` steps from u0, to `tolerance`.
+void expect_steps_satisfy_the_discrete_equations(const Mesh& m, Mesh::Property_map<V, double> u0, int steps,
+                                                 double tolerance = 1e-8)
 {
-  Mesh m = test_meshes::to_mesh<Mesh>(test_meshes::torus(30, 14));
-  auto u0 = scalar_map(m, "v:u0");
-  for(V v : m.vertices()) u0[v] = std::sin(4 * m.point(v).x()) + (m.point(v).z() > 0 ? 1. : 0.);
   const double alpha = 0.2, beta = 0.5, gamma = 0.5, eps = 0.5, dt = 0.01;
   FL::Canyon_function_stepper<Mesh, Direct_solver, Direct_solver> stepper(
       m, u0, FL::parameters::alpha(alpha).beta(beta).gamma(gamma).epsilon(eps).time_step(dt));
   const auto& g = stepper.geometry();
   const Eigen::VectorXd c = stepper.solver().measure().col(0);
-  for(int it = 0; it < 4; ++it) {
+  for(int it = 0; it < steps; ++it) {
     const Eigen::VectorXd un = stepper.solver().smoothed().col(0), zn = stepper.solver().canyon();
     stepper.step();
     const Eigen::VectorXd u = stepper.solver().smoothed().col(0), z = stepper.solver().canyon();
@@ -98,10 +97,37 @@ TEST(Canyon, EachStepSatisfiesTheDiscreteEquations)
       worst_u = (std::max)(worst_u, std::abs(ru));
       worst_z = (std::max)(worst_z, std::abs(rz));
     }
-    EXPECT_LT(worst_u, 1e-8) << "iteration " << it;
-    EXPECT_LT(worst_z, 1e-8) << "iteration " << it;
+    EXPECT_LT(worst_u, tolerance) << "iteration " << it;
+    EXPECT_LT(worst_z, tolerance) << "iteration " << it;
     EXPECT_GT((z - zn).cwiseAbs().maxCoeff(), 1e-4); // the step did something
   }
+}
+
+TEST(Canyon, EachStepSatisfiesTheDiscreteEquations)
+{
+  Mesh m = test_meshes::to_mesh<Mesh>(test_meshes::torus(30, 14));
+  auto u0 = scalar_map(m, "v:u0");
+  for(V v : m.vertices()) u0[v] = std::sin(4 * m.point(v).x()) + (m.point(v).z() > 0 ? 1. : 0.);
+  expect_steps_satisfy_the_discrete_equations(m, u0, 4);
+}
+
+// A vertex of valence above 65534 has a matrix row too long for the 16-bit offsets of the assembly,
+// which then keeps int positions: the same equations hold (to the rounding of the apex's sums of 65600
+// terms, 5e-8 with either layout; an entry at a wrong position leaves residuals above 1e-3).
+TEST(Canyon, VertexOfHugeValenceGivesTheSameEquations)
+{
+  const int n = 65600;
+  Mesh m;
+  const V apex = m.add_vertex(K::Point_3(0, 0, 0.3));
+  std::vector<V> rim;
+  for(int k = 0; k < n; ++k) {
+    const double a = 2 * CGAL_PI * k / n;
+    rim.push_back(m.add_vertex(K::Point_3(std::cos(a), std::sin(a), 0)));
+  }
+  for(int k = 0; k < n; ++k) m.add_face(apex, rim[std::size_t(k)], rim[std::size_t((k + 1) % n)]);
+  auto u0 = scalar_map(m, "v:u0");
+  for(V v : m.vertices()) u0[v] = m.point(v).y() > 0 ? 1. : 0.;
+  expect_steps_satisfy_the_discrete_equations(m, u0, 1, 1e-6);
 }
 
 TEST(Canyon, DefaultIterativeSolversReachTheDirectSolution)

@@ -129,7 +129,7 @@ PolylineOutputIterator detect_feature_lines(const TriangleMesh& tm, PolylineOutp
       measure.scale /= 2.;
     }
     internal::Ambrosio_tortorelli<std::decay_t<decltype(g)>, US, ZS> at(
-        g, measure.values, c, internal::system_solver<US>(np, internal_np::smoothing_solver),
+        g, std::move(measure.values), c, internal::system_solver<US>(np, internal_np::smoothing_solver),
         internal::system_solver<ZS>(np, internal_np::canyon_solver));
     internal::iterate(at, np);
     iterations = at.number_of_iterations();

@@ -16,8 +16,10 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -72,16 +74,17 @@ public:
   typedef Eigen::SparseMatrix<double> Sparse_matrix;
 
   /// `u0` is n x k (k channels); u starts at u0 and z at 1.
-  Ambrosio_tortorelli(const Geometry& g, const Eigen::MatrixXd& u0, const Canyon_parameters& p,
+  /// (Taken by value: pass a temporary or `std::move` it, and the measure is not copied.)
+  Ambrosio_tortorelli(const Geometry& g, Eigen::MatrixXd u0, const Canyon_parameters& p,
                       const USolver& u_solver, const ZSolver& z_solver)
-    : g_(g), p_(p), u0_(u0), u_(u0), z_(Eigen::VectorXd::Ones(Eigen::Index(g.number_of_vertices()))),
+    : g_(g), p_(p), u0_(std::move(u0)), u_(u0_), z_(Eigen::VectorXd::Ones(Eigen::Index(g.number_of_vertices()))),
       u_system_(u_solver, g.stiffness, values_, "u-system (3.10)"),
       z_system_(z_solver, g.stiffness, values_, "z-system (3.11)")
   {
     p_.check();
-    if(u0.rows() != Eigen::Index(g.number_of_vertices()) || u0.cols() < 1)
+    if(u0_.rows() != Eigen::Index(g.number_of_vertices()) || u0_.cols() < 1)
       throw std::invalid_argument("CGAL::Feature_lines: the measure must have one value per vertex");
-    if(!u0.allFinite())
+    if(!u0_.allFinite())
       throw std::invalid_argument("CGAL::Feature_lines: the measure function has a NaN or infinite value");
     if(p_.discretization == Smoothing_discretization::PAPER && u_system_.stores_lower_triangle_only())
       throw std::invalid_argument("CGAL::Feature_lines: the paper's u-system (3.10) is not symmetric; "
@@ -188,15 +191,31 @@ private:
 
   void cache_face_positions()
   {
-    // Both systems have the stiffness pattern, so one table of positions serves both.
+    // Both systems have the stiffness pattern, so one table of positions serves both. Each is kept as
+    // its offset in its row, in 16 bits (a third of the memory of int positions); a mesh with a
+    // vertex of valence above 65534 keeps int positions instead.
     const auto& F = g_.faces;
-    face_pos_.resize(F.size());
+    const int* row_start = g_.stiffness.outerIndexPtr();
+    bool short_rows = true;
+    for(Eigen::Index i = 0; i < g_.stiffness.outerSize(); ++i)
+      short_rows = short_rows && row_start[i + 1] - row_start[i] <= 65535;
+    if(short_rows) face_offset_.resize(F.size());
+    else face_position_.resize(F.size());
     parallel_for_each_index(std::ptrdiff_t(F.size()), [&](std::ptrdiff_t f) {
       for(int a = 0; a < 3; ++a)
-        for(int b = 0; b < 3; ++b)
-          face_pos_[std::size_t(f)][3 * a + b] =
-              int(u_system_.position(Eigen::Index(F[std::size_t(f)][a]), Eigen::Index(F[std::size_t(f)][b])));
+        for(int b = 0; b < 3; ++b) {
+          const std::size_t i = F[std::size_t(f)][a];
+          const Eigen::Index k = u_system_.position(Eigen::Index(i), Eigen::Index(F[std::size_t(f)][b]));
+          if(short_rows) face_offset_[std::size_t(f)][3 * a + b] = std::uint16_t(k - row_start[i]);
+          else face_position_[std::size_t(f)][3 * a + b] = int(k);
+        }
     });
+  }
+
+  // The position of entry (F[f][a], F[f][b]) in the value array; `row_begin` is where row F[f][a] starts.
+  Eigen::Index value_position(std::size_t f, int a, int b, Eigen::Index row_begin) const
+  {
+    return face_position_.empty() ? row_begin + face_offset_[f][3 * a + b] : face_position_[f][3 * a + b];
   }
 
   void solve_u()
@@ -248,10 +267,11 @@ private:
       // G_z(i) / A(i)^2 = ∇z(v_i) / A(i), with the vertex gradient (3.5) (0 where A(i) = 0)
       const Vec3 grad_z = g_.vertex_gradient(std::size_t(i), z_);
       const double coupling = bt * 2. * z_[i] * inverse(g_.ring_area[std::size_t(i)]);
+      const Eigen::Index row_begin = K.outerIndexPtr()[i];
       for(std::size_t f : g_.vertex_faces[std::size_t(i)]) {
         const int a = g_.corner_of(f, std::size_t(i));
         for(int b = 0; b < 3; ++b)
-          A[face_pos_[f][3 * a + b]] -= coupling * g_.face_area[f] * grad_z.dot(g_.hat_gradient[f][b]);
+          A[value_position(f, a, b, row_begin)] -= coupling * g_.face_area[f] * grad_z.dot(g_.hat_gradient[f][b]);
       }
       A[u_system_.diagonal_position(i)] += diagonal;
     });
@@ -263,6 +283,7 @@ private:
   {
     std::fill(A, A + g_.stiffness.nonZeros(), 0.);
     parallel_for_each_index(z_.size(), [&](std::ptrdiff_t i) {
+      const Eigen::Index row_begin = g_.stiffness.outerIndexPtr()[i];
       for(std::size_t f : g_.vertex_faces[std::size_t(i)]) {
         const auto& t = g_.faces[f];
         double z2 = 0.;
@@ -271,8 +292,8 @@ private:
         const int a = g_.corner_of(f, std::size_t(i));
         for(int b : {(a + 1) % 3, (a + 2) % 3}) {
           const double e = 0.5 * bt * z2 * corner_cot_[f][3 - a - b];
-          A[face_pos_[f][3 * a + b]] -= e;
-          A[face_pos_[f][3 * a + a]] += e;
+          A[value_position(f, a, b, row_begin)] -= e;
+          A[value_position(f, a, a, row_begin)] += e;
         }
       }
     });
@@ -323,7 +344,8 @@ private:
   std::vector<double> values_; // the matrix of the system being solved: u's, then z's
   Fixed_pattern_system<USolver> u_system_;
   Fixed_pattern_system<ZSolver> z_system_;
-  std::vector<std::array<int, 9> > face_pos_; // (corner a, corner b) -> value index
+  std::vector<std::array<std::uint16_t, 9> > face_offset_; // (corner a, corner b) -> offset in row a's values,
+  std::vector<std::array<int, 9> > face_position_;         // or the value's index (rows longer than 65535)
   std::vector<std::array<double, 3> > corner_cot_; // SYMMETRIC only: the cotangents of each face
   std::size_t iterations_ = 0;
   Step_timings timings_;

@@ -94,11 +94,30 @@ public:
   void row_times_all(Eigen::Index i, const Eigen::MatrixXd& x, double* out) const
   {
     switch(x.cols()) {
-    case 1: out[0] = row_times(i, x, 0); return;
-    case 2: row_times_fixed<2>(i, x, out); return;
-    case 3: row_times_fixed<3>(i, x, out); return;
+    case 1: row_times_fixed<1, false>(i, x, out); return;
+    case 2: row_times_fixed<2, false>(i, x, out); return;
+    case 3: row_times_fixed<3, false>(i, x, out); return;
     default:
       for(Eigen::Index c = 0; c < x.cols(); ++c) out[c] = row_times(i, x, c);
+    }
+  }
+
+  /// Row i of A D^-1 times every column of x (D the diagonal): the product with the Jacobi-preconditioned
+  /// vector D^-1 x, without storing it. Each term is a_ij (d_j^-1 x_j), the bits of the stored vector's product.
+  void row_times_all_preconditioned(Eigen::Index i, const Eigen::MatrixXd& x, double* out) const
+  {
+    switch(x.cols()) {
+    case 1: row_times_fixed<1, true>(i, x, out); return;
+    case 2: row_times_fixed<2, true>(i, x, out); return;
+    case 3: row_times_fixed<3, true>(i, x, out); return;
+    default:
+      for(Eigen::Index c = 0; c < x.cols(); ++c) {
+        const double* xc = x.data() + c * x.rows();
+        double s = 0.;
+        for(int k = row_start_[i]; k < row_start_[i + 1]; ++k)
+          s += value_[k] * (inverse_diagonal_[std::size_t(column_[k])] * xc[column_[k]]);
+        out[c] = s;
+      }
     }
   }
 
@@ -110,7 +129,7 @@ public:
   }
 
 private:
-  template <int K>
+  template <int K, bool Preconditioned>
   void row_times_fixed(Eigen::Index i, const Eigen::MatrixXd& x, double* out) const
   {
     const double* x0 = x.data();
@@ -119,7 +138,12 @@ private:
     for(int k = row_start_[i]; k < row_start_[i + 1]; ++k) {
       const double a = value_[k];
       const double* xj = x0 + column_[k];
-      for(int c = 0; c < K; ++c) s[c] += a * xj[c * n];
+      if constexpr(Preconditioned) {
+        const double d = inverse_diagonal_[std::size_t(column_[k])];
+        for(int c = 0; c < K; ++c) s[c] += a * (d * xj[c * n]);
+      } else {
+        for(int c = 0; c < K; ++c) s[c] += a * xj[c * n];
+      }
     }
     for(int c = 0; c < K; ++c) out[c] = s[c];
   }
@@ -187,14 +211,15 @@ public:
                           int max_iterations)
   {
     const Eigen::Index n = A.rows(), k = b.cols();
-    resize(n, k, 3, 4);
-    Eigen::MatrixXd &r = w_[0], &z = w_[1], &p = w_[2], &q = w_[3];
-    // r = b - A x, z = D^-1 r, p = z; sums (r, z), (r, r), (b, b)
+    resize(n, k, 3, 3);
+    // The preconditioned residual z = D^-1 r is formed where it is read, not stored (the same bits).
+    Eigen::MatrixXd &r = w_[0], &p = w_[1], &q = w_[2];
+    // r = b - A x, p = z; sums (r, z), (r, r), (b, b)
     run_product(A, x, 3, [&](Eigen::Index i, Eigen::Index c, double ax, double* s) {
       r(i, c) = b(i, c) - ax;
-      z(i, c) = A.inverse_diagonal(i) * r(i, c);
-      p(i, c) = z(i, c);
-      s[0] += r(i, c) * z(i, c);
+      const double z = A.inverse_diagonal(i) * r(i, c);
+      p(i, c) = z;
+      s[0] += r(i, c) * z;
       s[1] += r(i, c) * r(i, c);
       s[2] += b(i, c) * b(i, c);
     });
@@ -217,8 +242,7 @@ public:
       run(n, k, 2, [&](Eigen::Index i, Eigen::Index c, double* s) {
         x(i, c) += alpha[std::size_t(c)] * p(i, c);
         r(i, c) -= alpha[std::size_t(c)] * q(i, c);
-        z(i, c) = A.inverse_diagonal(i) * r(i, c);
-        s[0] += r(i, c) * z(i, c);
+        s[0] += r(i, c) * (A.inverse_diagonal(i) * r(i, c));
         s[1] += r(i, c) * r(i, c);
       }, active);
       const std::vector<double> rz_new = column_sums(0);
@@ -229,8 +253,9 @@ public:
         active[c] = active[c] && still[c];
       }
       rz = rz_new;
-      run(n, k, 0, [&](Eigen::Index i, Eigen::Index c, double*) { p(i, c) = z(i, c) + beta[std::size_t(c)] * p(i, c); },
-          active);
+      run(n, k, 0, [&](Eigen::Index i, Eigen::Index c, double*) {
+        p(i, c) = A.inverse_diagonal(i) * r(i, c) + beta[std::size_t(c)] * p(i, c);
+      }, active);
     }
     return !any(active) && x.allFinite();
   }
@@ -240,8 +265,10 @@ public:
                 int max_iterations)
   {
     const Eigen::Index n = A.rows(), k = b.cols();
-    resize(n, k, 3, 7);
-    Eigen::MatrixXd &r = w_[0], &r_hat = w_[1], &p = w_[2], &v = w_[3], &y = w_[4], &z = w_[5], &t = w_[6];
+    resize(n, k, 3, 5);
+    // Right-preconditioned by D: the vectors D^-1 p and D^-1 s are formed inside the passes that read
+    // them, not stored (2 fewer vectors, the same bits).
+    Eigen::MatrixXd &r = w_[0], &r_hat = w_[1], &p = w_[2], &v = w_[3], &t = w_[4];
     run_product(A, x, 3, [&](Eigen::Index i, Eigen::Index c, double ax, double* s) { // r = r_hat = b - A x, p = v = 0
       r(i, c) = r_hat(i, c) = b(i, c) - ax;
       p(i, c) = v(i, c) = 0.;
@@ -260,33 +287,32 @@ public:
           if(!(std::abs(rho[c]) > 0) || !(omega[c] != 0)) return false; // breakdown: the caller factorizes
           beta[c] = (rho[c] / rho_old[c]) * (alpha[c] / omega[c]);
         }
-      run(n, k, 0, [&](Eigen::Index i, Eigen::Index c, double*) { // p = r + β(p - ωv), y = D^-1 p
+      run(n, k, 0, [&](Eigen::Index i, Eigen::Index c, double*) { // p = r + β(p - ωv)
         p(i, c) = r(i, c) + beta[std::size_t(c)] * (p(i, c) - omega[std::size_t(c)] * v(i, c));
-        y(i, c) = A.inverse_diagonal(i) * p(i, c);
       }, active);
-      run_product(A, y, 1, [&](Eigen::Index i, Eigen::Index c, double ay, double* s) { // v = A y, (r_hat, v)
+      run_product(A, p, 1, [&](Eigen::Index i, Eigen::Index c, double ay, double* s) { // v = A D^-1 p, (r_hat, v)
         v(i, c) = ay;
         s[0] += r_hat(i, c) * v(i, c);
-      }, active);
+      }, active, true);
       const std::vector<double> rv = column_sums(0);
       for(std::size_t c = 0; c < kk; ++c)
         if(active[c]) {
           if(!(std::abs(rv[c]) > 0)) return false;
           alpha[c] = rho[c] / rv[c];
         }
-      run(n, k, 0, [&](Eigen::Index i, Eigen::Index c, double*) { // s = r - αv (in r), z = D^-1 s
+      run(n, k, 0, [&](Eigen::Index i, Eigen::Index c, double*) { // s = r - αv (in r)
         r(i, c) -= alpha[std::size_t(c)] * v(i, c);
-        z(i, c) = A.inverse_diagonal(i) * r(i, c);
       }, active);
-      run_product(A, z, 2, [&](Eigen::Index i, Eigen::Index c, double az, double* s) { // t = A z, (t, s), (t, t)
+      run_product(A, r, 2, [&](Eigen::Index i, Eigen::Index c, double az, double* s) { // t = A D^-1 s, (t, s), (t, t)
         t(i, c) = az;
         s[0] += t(i, c) * r(i, c);
         s[1] += t(i, c) * t(i, c);
-      }, active);
+      }, active, true);
       const std::vector<double> ts = column_sums(0), tt = column_sums(1);
       for(std::size_t c = 0; c < kk; ++c) omega[c] = tt[c] > 0 ? ts[c] / tt[c] : 0.;
-      run(n, k, 2, [&](Eigen::Index i, Eigen::Index c, double* s) { // x += αy + ωz, r = s - ωt
-        x(i, c) += alpha[std::size_t(c)] * y(i, c) + omega[std::size_t(c)] * z(i, c);
+      run(n, k, 2, [&](Eigen::Index i, Eigen::Index c, double* s) { // x += α D^-1 p + ω D^-1 s, r = s - ωt
+        const double d = A.inverse_diagonal(i);
+        x(i, c) += alpha[std::size_t(c)] * (d * p(i, c)) + omega[std::size_t(c)] * (d * r(i, c));
         r(i, c) -= omega[std::size_t(c)] * t(i, c);
         s[0] += r(i, c) * r(i, c);
         s[1] += r_hat(i, c) * r(i, c);
@@ -320,7 +346,7 @@ private:
     return a;
   }
 
-  // The first `vectors` work vectors, n x k (conjugate gradients use 4 of them).
+  // The first `vectors` work vectors, n x k (conjugate gradients use 3 of them, BiCGSTAB 5).
   void resize(Eigen::Index n, Eigen::Index k, int sums, std::size_t vectors)
   {
     for(std::size_t v = 0; v < vectors; ++v)
@@ -361,7 +387,7 @@ private:
   // column c, with the row read once for all columns. Each column's sums add up in row order, as in `run()`.
   template <class F>
   void run_product(const Csr_matrix& A, const Eigen::MatrixXd& x, int sums, const F& f,
-                   const std::vector<char>& active = {})
+                   const std::vector<char>& active = {}, bool preconditioned = false)
   {
     const Eigen::Index k = x.cols();
     sums_ = sums;
@@ -369,7 +395,8 @@ private:
     for_each_block(x.rows(), [&](std::ptrdiff_t block, std::ptrdiff_t begin, std::ptrdiff_t end) {
       std::vector<double> ax(static_cast<std::size_t>(k)), s(static_cast<std::size_t>(3 * k), 0.);
       for(Eigen::Index i = begin; i < end; ++i) {
-        A.row_times_all(i, x, ax.data());
+        if(preconditioned) A.row_times_all_preconditioned(i, x, ax.data());
+        else A.row_times_all(i, x, ax.data());
         for(Eigen::Index c = 0; c < k; ++c)
           if(active.empty() || active[std::size_t(c)]) f(i, c, ax[std::size_t(c)], &s[std::size_t(3 * c)]);
       }
@@ -386,7 +413,7 @@ private:
     return total;
   }
 
-  std::array<Eigen::MatrixXd, 7> w_;
+  std::array<Eigen::MatrixXd, 5> w_;
   std::vector<double> partial_;
   Eigen::Index blocks_ = 0, k_ = 0;
   int sums_ = 0;
