@@ -149,9 +149,10 @@ public:
       for(std::size_t f : g_.vertex_faces[std::size_t(i)]) {
         const auto& t = g_.faces[f];
         const auto& h = g_.hat_gradient[f];
-        for(Eigen::Index c = 0; c < k; ++c)
-          grad[c] += g_.face_area[f] * (u(Eigen::Index(t[0]), c) * h[0] + u(Eigen::Index(t[1]), c) * h[1] +
-                                        u(Eigen::Index(t[2]), c) * h[2]);
+        for(Eigen::Index c = 0; c < k; ++c) {
+          const double u2 = u(Eigen::Index(t[2]), c);
+          grad[c] += g_.face_area[f] * ((u(Eigen::Index(t[0]), c) - u2) * h[0] + (u(Eigen::Index(t[1]), c) - u2) * h[1]);
+        }
       }
       const double a = g_.ring_area[std::size_t(i)];
       double sum = 0.;
@@ -270,8 +271,10 @@ private:
       const Eigen::Index row_begin = K.outerIndexPtr()[i];
       for(std::size_t f : g_.vertex_faces[std::size_t(i)]) {
         const int a = g_.corner_of(f, std::size_t(i));
+        const double d0 = grad_z.dot(g_.hat_gradient[f][0]), d1 = grad_z.dot(g_.hat_gradient[f][1]);
+        const double dot[3] = {d0, d1, -(d0 + d1)}; // ⟨∇z, ∇φ_b⟩, the three ∇φ summing to 0
         for(int b = 0; b < 3; ++b)
-          A[value_position(f, a, b, row_begin)] -= coupling * g_.face_area[f] * grad_z.dot(g_.hat_gradient[f][b]);
+          A[value_position(f, a, b, row_begin)] -= coupling * g_.face_area[f] * dot[b];
       }
       A[u_system_.diagonal_position(i)] += diagonal;
     });

@@ -140,7 +140,9 @@ public:
   std::vector<Vec3> input_points;                // coordinates as given
   std::vector<std::array<std::size_t, 3> > faces;
   std::vector<double> face_area;                 // |T|
-  std::vector<std::array<Vec3, 3> > hat_gradient; // ∇φ of each corner's vertex on the face
+  // ∇φ of the vertices at corners 0 and 1 of each face; corner 2's is -(∇φ_0 + ∇φ_1), as the three sum
+  // to 0 (`hat_gradient_of()`): a third less of the largest per-face array (29 MB at 1.2M faces).
+  std::vector<std::array<Vec3, 2> > hat_gradient;
   std::vector<char> face_is_degenerate;
   std::vector<double> ring_area;                 // A(v) = Σ_{T∋v} |T|, used by (3.5)
   std::vector<double> mixed_area;                // A_M(v), mixed Voronoi, used by (3.6)
@@ -202,8 +204,13 @@ public:
   Vec3 face_gradient(std::size_t f, const Values& values) const
   {
     const auto& t = faces[f];
-    return values[t[0]] * hat_gradient[f][0] + values[t[1]] * hat_gradient[f][1] +
-           values[t[2]] * hat_gradient[f][2];
+    return (values[t[0]] - values[t[2]]) * hat_gradient[f][0] + (values[t[1]] - values[t[2]]) * hat_gradient[f][1];
+  }
+
+  /// ∇φ on face `f` of the vertex at its corner `c` (0, 1 or 2).
+  Vec3 hat_gradient_of(std::size_t f, int c) const
+  {
+    return c < 2 ? hat_gradient[f][std::size_t(c)] : Vec3(-(hat_gradient[f][0] + hat_gradient[f][1]));
   }
 
   /// (3.5) at vertex `i`: area-weighted average of the face gradients around it. Recomputing the face
@@ -244,7 +251,7 @@ public:
     Eigen::VectorXd d = Eigen::VectorXd::Zero(number_of_vertices());
     for(std::size_t f = 0; f < faces.size(); ++f)
       for(int c = 0; c < 3; ++c)
-        d[faces[f][c]] -= face_area[f] * face_field[f].dot(hat_gradient[f][c]);
+        d[faces[f][c]] -= face_area[f] * face_field[f].dot(hat_gradient_of(f, c));
     for(Eigen::Index i = 0; i < d.size(); ++i)
       d[i] = mixed_area[i] > 0 ? d[i] / mixed_area[i] : 0.;
     return d;
@@ -381,7 +388,7 @@ private:
   {
     const std::size_t nf = faces.size();
     face_area.assign(nf, 0.);
-    hat_gradient.assign(nf, {Vec3::Zero(), Vec3::Zero(), Vec3::Zero()});
+    hat_gradient.assign(nf, {Vec3::Zero(), Vec3::Zero()});
     face_is_degenerate.assign(nf, 0);
     parallel_for_each_index(std::ptrdiff_t(nf), [&](std::ptrdiff_t fi) {
       const std::size_t f = std::size_t(fi);
@@ -398,7 +405,7 @@ private:
         return;
       }
       face_area[f] = 0.5 * std::sqrt(n2);
-      for(int c = 0; c < 3; ++c) {
+      for(int c = 0; c < 2; ++c) {
         const Vec3 e = p[(c + 2) % 3] - p[(c + 1) % 3];
         hat_gradient[f][c] = n.cross(e) / n2; // ⊥ to the opposite edge, towards the corner, |e|/(2|T|)
       }
