@@ -3,7 +3,7 @@
 // crest lines (ridges_baseline.h), on clean and noisy meshes.
 //
 // Usage: quality_benchmark [key=value ...] [MESH ...]
-//   keys: beta, alpha, iterations, roi, saliency, unit, scale, gap, spur, snap (0/1), paper (0/1 symmetric)
+//   keys: beta, alpha, iterations, roi, saliency, unit, scale, gap, spur, snap (0/1), paper (0/1 symmetric), contrast
 //   Without a mesh: the generated irregular cube and capped cylinder, then the contours and colour edges
 //   (sphere and torus contours for a perspective camera, painted sphere and bunny00): see
 //   run_contours_and_colour_edges().
@@ -69,10 +69,16 @@ quality::Polylines ours(const Mesh& m, With_measure with_measure)
                 .refinement(knob("refine", 0.01))
                 .discretization(knob("symmetric", 0) != 0 ? FL::Smoothing_discretization::SYMMETRIC
                                                            : FL::Smoothing_discretization::PAPER);
+  auto detect = [&](const auto& p) { // `contrast` given: overrides the default of detect_feature_lines
+    if(knobs.count("contrast"))
+      FL::detect_feature_lines(m, std::back_inserter(lines), p.contrast_threshold(knobs["contrast"]));
+    else
+      FL::detect_feature_lines(m, std::back_inserter(lines), p);
+  };
   if(knobs.count("scale"))
-    FL::detect_feature_lines(m, std::back_inserter(lines), with_measure(np).measure_scale(knobs["scale"]));
+    detect(with_measure(np).measure_scale(knobs["scale"]));
   else
-    FL::detect_feature_lines(m, std::back_inserter(lines), with_measure(np));
+    detect(with_measure(np));
   return lines;
 }
 

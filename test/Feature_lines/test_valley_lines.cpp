@@ -433,6 +433,52 @@ TEST(ValleyLines, ChainsAreSplitAtCornersOnly)
   }
 }
 
+// A grid folded into a 90° crease along x = 0.5 (mesh edges), with vertex noise of 0.25 grid steps (in z)
+// or none, and a canyon z along the crease and along x = 0.2 on a flat half.
+Mesh folded_grid(double noise)
+{
+  const std::size_t n = 40;
+  test_meshes::Soup soup = test_meshes::jittered_grid(n, 0.25);
+  for(std::size_t j = 0; j <= n; ++j) soup.points[j * (n + 1) + n / 2][0] = 0.5; // the crease column
+  std::mt19937 rng(3);
+  std::normal_distribution<double> d(0., noise / double(n));
+  for(auto& p : soup.points) p[2] = -std::abs(p[0] - 0.5) + (noise > 0 ? d(rng) : 0.);
+  return test_meshes::to_mesh<Mesh>(soup);
+}
+
+double median_dihedral_deg(const Mesh& m)
+{
+  const FL::internal::Discrete_geometry<Mesh> g(m, get(CGAL::vertex_point, m));
+  return FL::internal::median_dihedral_angle(g) * 180 / M_PI;
+}
+
+std::size_t points_near_x(const std::vector<Polyline>& lines, double x, double tol)
+{
+  std::size_t k = 0;
+  for(const auto& l : lines) for(const auto& p : l) k += std::abs(p.x() - x) < tol;
+  return k;
+}
+
+TEST(ValleyLines, ContrastFilterDropsFlatLinesOnNoisyMeshesOnly)
+{
+  const Distance d = [](const Point& p) { return (std::min)(std::abs(p.x() - 0.5), std::abs(p.x() - 0.2)); };
+  const double tol = 0.05;
+  Mesh noisy = folded_grid(0.25), clean = folded_grid(0.);
+  ASSERT_GE(median_dihedral_deg(noisy), 10.); // the filter's noise floor: on
+  ASSERT_LT(median_dihedral_deg(clean), 10.); // off
+  const auto on = FL::parameters::contrast_threshold(1.);
+  // Without the filter both valleys are lines; with it the flat one (no normal jump) goes, the crease stays.
+  const auto all = valley_lines(noisy, d);
+  EXPECT_GT(points_near_x(all, 0.2, tol), 20u);
+  const auto filtered = valley_lines(noisy, d, on);
+  EXPECT_EQ(points_near_x(filtered, 0.2, tol), 0u);
+  EXPECT_EQ(points_near_x(filtered, 0.5, tol), points_near_x(all, 0.5, tol));
+  EXPECT_GT(points_near_x(filtered, 0.5, tol), 20u);
+  // On the clean mesh (floor 0) nothing is dropped.
+  EXPECT_EQ(valley_lines(clean, d, on).size(), valley_lines(clean, d).size());
+  EXPECT_GT(points_near_x(valley_lines(clean, d, on), 0.2, tol), 20u);
+}
+
 TEST(ValleyLines, NoRoiGivesNoLines)
 {
   Mesh m = sphere();
@@ -479,5 +525,6 @@ TEST(ValleyLines, BadParametersThrow)
   EXPECT_THROW(FL::extract_valley_lines(m, z, out, FL::parameters::saliency_threshold(nan)), std::invalid_argument);
   EXPECT_THROW(FL::extract_valley_lines(m, z, out, FL::parameters::gap_bridging(-2.)), std::invalid_argument);
   EXPECT_THROW(FL::extract_valley_lines(m, z, out, FL::parameters::spur_length(inf)), std::invalid_argument);
+  EXPECT_THROW(FL::extract_valley_lines(m, z, out, FL::parameters::contrast_threshold(-1.)), std::invalid_argument);
   EXPECT_TRUE(lines.empty());
 }

@@ -63,6 +63,9 @@ namespace Feature_lines {
  *     250,000 faces; on a refined mesh β is multiplied by 4 and u0 by 1/2. Lines are reported on the input surface and
  *     the output maps hold the values at the input vertices. 0 disables it.}
  *     \cgalParamType{double >= 0} \cgalParamDefault{0.01} \cgalParamNEnd
+ *   \cgalParamNBegin{contrast_threshold} \cgalParamDescription{as in `extract_valley_lines()`; the noise floor is that of
+ *     the input mesh} \cgalParamDefault{1 with `Measure::NORMALS` (on noisy coarse CAD meshes it drops lines along noisy
+ *     edges; on the quality benchmark it leaves the clean rows as they are), 0 otherwise} \cgalParamNEnd
  *   \cgalParamNBegin{vertex_canyon_map} \cgalParamDescription{receives z} \cgalParamType{a `WritablePropertyMap` to a floating-point type}
  *     \cgalParamDefault{none} \cgalParamNEnd
  *   \cgalParamNBegin{vertex_smoothed_map} \cgalParamDescription{receives u, in the units of u0}
@@ -97,7 +100,11 @@ PolylineOutputIterator detect_feature_lines(const TriangleMesh& tm, PolylineOutp
 
   const auto t0 = Clock::now();
   const double unit = internal::edge_length_unit(np);
-  const internal::Valley_options valley = internal::valley_options_from_parameters(np);
+  // The contrast filter reads the geometry: on by default only where u0 is the normal field.
+  constexpr bool user_measure = !parameters::is_default_parameter<NP, internal_np::vertex_measure_map_t>::value;
+  const bool normals = !user_measure && choose_parameter(get_parameter(np, internal_np::measure), Measure::NORMALS) == Measure::NORMALS;
+  internal::Valley_options valley =
+      internal::valley_options_from_parameters(np, normals ? internal::default_contrast_threshold : 0.);
   internal::check_valley_options(valley, "detect_feature_lines");
   const internal::Canyon_parameters canyon = internal::canyon_parameters(np);
   const double relative_edge = choose_parameter(get_parameter(np, internal_np::refinement), 0.01);
@@ -105,6 +112,7 @@ PolylineOutputIterator detect_feature_lines(const TriangleMesh& tm, PolylineOutp
     throw std::invalid_argument("CGAL::Feature_lines::detect_feature_lines: refinement must be >= 0 (0 disables it)");
   const auto input = internal::geometry_from_parameters(tm, np, unit);
   if(input.number_of_faces() == 0) return out;
+  if(valley.contrast_threshold > 0) valley.noise_floor = internal::median_dihedral_angle(input); // of the input, not the refined mesh
   const int levels = internal::refinement_levels(input, relative_edge, internal::max_refined_faces);
   const std::optional<internal::Refinement> refined =
       levels > 0 ? internal::refine(input, levels) : std::optional<internal::Refinement>();

@@ -26,6 +26,7 @@
   M(gap_bridging_t, gap_bridging)                                             \
   M(snap_to_vertices_t, snap_to_vertices)                                     \
   M(spur_length_t, spur_length)                                               \
+  M(contrast_threshold_t, contrast_threshold)                                 \
   M(measure_t, measure)                                                       \
   M(camera_position_t, camera_position)                                       \
   M(contour_threshold_t, contour_threshold)                                   \

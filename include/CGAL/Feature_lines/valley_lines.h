@@ -29,7 +29,7 @@ enum class Interpolation {
 namespace internal {
 
 template <class NP>
-Valley_options valley_options_from_parameters(const NP& np)
+Valley_options valley_options_from_parameters(const NP& np, double default_contrast = 0.)
 {
   using parameters::choose_parameter;
   using parameters::get_parameter;
@@ -41,6 +41,7 @@ Valley_options valley_options_from_parameters(const NP& np)
   o.snap_to_vertices = bool(choose_parameter(get_parameter(np, internal_np::snap_to_vertices), o.snap_to_vertices));
   o.gap_bridging = double(choose_parameter(get_parameter(np, internal_np::gap_bridging), o.gap_bridging));
   o.spur_length = double(choose_parameter(get_parameter(np, internal_np::spur_length), o.spur_length));
+  o.contrast_threshold = double(choose_parameter(get_parameter(np, internal_np::contrast_threshold), default_contrast));
   return o;
 }
 
@@ -70,7 +71,10 @@ Valley_options valley_options_from_parameters(const NP& np)
  * passes a point of another line goes through it), dangling branches shorter than `spur_length` are
  * removed and links shorter than `spur_length` between two junctions are contracted, the segments are chained into polylines split at
  * junctions, and lines of saliency \f$T(C) = \sum_i |v_{i+1}-v_i| / (1 + (z_i + z_{i+1})/2)\f$ below
- * `saliency_threshold` are dropped. The paper's literal procedure is
+ * `saliency_threshold` are dropped, and with `contrast_threshold` k > 0 so are lines whose normal jump (the
+ * 75th percentile along the line of the angle between the mean vertex normals on either side, within 4 mean
+ * edge lengths) is below min(45°, k × the median dihedral angle of the mesh's edges), when that median, the
+ * noise floor, is at least 10° (on a clean mesh there is no filter). The paper's literal procedure is
  * `snap_to_vertices(false).gap_bridging(0).spur_length(0)`.
  *
  * A polyline is a `std::vector<GT::Point_3>`; it is closed iff `front() == back()`. Lines are split at
@@ -125,6 +129,12 @@ Valley_options valley_options_from_parameters(const NP& np)
  *     \cgalParamDescription{branches from a junction to a free end shorter than this are removed; 0 disables}
  *     \cgalParamType{double \f$\ge 0\f$, in mean edge lengths}
  *     \cgalParamDefault{2}
+ *   \cgalParamNEnd
+ *   \cgalParamNBegin{contrast_threshold}
+ *     \cgalParamDescription{k of the contrast filter above; 0 disables it. It reads the mesh's normals, not `z`, so it is
+ *       meant for creases (`detect_feature_lines()` turns it on, with k = 1, for `Measure::NORMALS`)}
+ *     \cgalParamType{double \f$\ge 0\f$}
+ *     \cgalParamDefault{0}
  *   \cgalParamNEnd
  * \cgalNamedParamsEnd
  *

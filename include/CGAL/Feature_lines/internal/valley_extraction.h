@@ -44,7 +44,17 @@ struct Valley_options
   bool snap_to_vertices = true;    // vertex-based tracing instead of the edge tests (4.3)-(4.4)
   double gap_bridging = 2.5;       // longest bridged gap, in mean edge lengths; 0: off
   double spur_length = 2.;         // dangling branches shorter than this are removed; 0: off
+  // Contrast filter (k; 0: off): a line is dropped when the normal jump across it is below
+  // min(45°, k × the noise floor), the floor being the median dihedral angle of the input's edges.
+  // On noisy coarse CAD meshes the refined mesh turns noisy edges into lines as long as the creases
+  // (the T(C) filter cannot tell them apart); their normal jump is lower. 0 here, 1 in
+  // detect_feature_lines with Measure::NORMALS (see default_contrast_threshold).
+  double contrast_threshold = 0.;
+  double noise_floor = -1.;        // that median, in radians; < 0: of the mesh the lines are traced on
 };
+
+// Default of `contrast_threshold` in detect_feature_lines with the normals measure; chosen on the quality benchmark.
+constexpr double default_contrast_threshold = 1.;
 
 inline void check_valley_options(const Valley_options& o, const char* function)
 {
@@ -57,6 +67,7 @@ inline void check_valley_options(const Valley_options& o, const char* function)
   check(o.saliency_threshold, "saliency_threshold");
   check(o.gap_bridging, "gap_bridging");
   check(o.spur_length, "spur_length");
+  check(o.contrast_threshold, "contrast_threshold");
 }
 
 // ---- (4.1)-(4.2): quadratic fit in the tangent frame ----------------------------------
@@ -777,6 +788,81 @@ inline std::vector<std::vector<std::size_t> > split_at_corners(const Valley_grap
   return pieces;
 }
 
+// ---- contrast: normal jump across a line against the noise floor of the mesh ----------
+
+// Unsigned dihedral angle of mesh edge (i, j) in radians (0: flat); 0 on a border or non-manifold edge.
+template <class Geometry>
+double edge_dihedral_angle(const Geometry& g, std::size_t i, std::size_t j)
+{
+  Vec3 n[2];
+  int k = 0;
+  for(std::size_t f : g.vertex_faces[i]) {
+    const auto& c = g.faces[f];
+    if(c[0] != j && c[1] != j && c[2] != j) continue;
+    if(k == 2) return 0.;
+    n[k++] = g.face_normal(f);
+  }
+  return k == 2 ? std::acos((std::max)(-1., (std::min)(1., n[0].dot(n[1])))) : 0.;
+}
+
+// The noise floor: the median dihedral angle over the edges of g (about 0 on a clean CAD mesh, whose
+// flat parts dominate; tens of degrees under vertex noise).
+template <class Geometry>
+double median_dihedral_angle(const Geometry& g)
+{
+  std::vector<double> a;
+  for(std::size_t f = 0; f < g.faces.size(); ++f)
+    for(int c = 0; c < 3; ++c)
+      if(g.faces[f][c] < g.faces[f][(c + 1) % 3]) a.push_back(edge_dihedral_angle(g, g.faces[f][c], g.faces[f][(c + 1) % 3]));
+  if(a.empty()) return 0.;
+  std::nth_element(a.begin(), a.begin() + std::ptrdiff_t(a.size() / 2), a.end());
+  return a[a.size() / 2];
+}
+
+// Angle between the mean normals (weighted by vertex area) of the vertices within distance r of
+// vertex i on either side of the plane through i normal to the tangent `across` (vertices closer
+// than r/8 to it are left out); 0 if a side is empty. Averaging over a disc, not one edge, keeps
+// the slivers of CAD meshes, whose normals noise flips, from counting.
+struct Disc_walk { std::vector<std::size_t> stamp, front, ring; std::size_t tag = 0; };
+
+template <class Geometry>
+double normal_jump(const Geometry& g, std::size_t i, const Vec3& across, double r, Disc_walk& w)
+{
+  Vec3 side[2] = {Vec3::Zero(), Vec3::Zero()};
+  w.front.assign(1, i);
+  w.stamp[i] = ++w.tag;
+  for(std::size_t k = 0; k < w.front.size(); ++k) {
+    const std::size_t v = w.front[k];
+    const double s = (g.points[v] - g.points[i]).dot(across);
+    if(std::abs(s) > r / 8) side[s > 0] += g.ring_area[v] * g.vertex_normal[v];
+    one_ring(g, v, w.ring);
+    for(std::size_t j : w.ring)
+      if(w.stamp[j] != w.tag && (g.points[j] - g.points[i]).squaredNorm() <= r * r) { w.stamp[j] = w.tag; w.front.push_back(j); }
+  }
+  if(side[0].squaredNorm() == 0. || side[1].squaredNorm() == 0.) return 0.;
+  return std::acos((std::max)(-1., (std::min)(1., side[0].normalized().dot(side[1].normalized()))));
+}
+
+// Contrast of chain c: the 75th percentile of the normal jump across it at its vertex nodes (a
+// high quantile: the jump dips at the corners and ends of a true crease); infinite if none is measured.
+template <class Geometry>
+double line_contrast(const Geometry& g, const Valley_graph& vg, const std::vector<std::size_t>& c, double r, Disc_walk& w)
+{
+  std::vector<double> jumps;
+  for(std::size_t k = 0; k < c.size(); ++k) {
+    const Valley_graph::Node& a = vg.nodes[c[k]];
+    if(a.support_size != 1) continue;
+    const std::size_t i = a.support[0];
+    const Vec3 tangent = vg.nodes[c[(std::min)(k + 1, c.size() - 1)]].point - vg.nodes[c[k > 0 ? k - 1 : 0]].point;
+    const Vec3 across = g.vertex_normal[i].cross(tangent);
+    if(across.squaredNorm() > 0.) jumps.push_back(normal_jump(g, i, across.normalized(), r, w));
+  }
+  if(jumps.empty()) return std::numeric_limits<double>::infinity();
+  const std::size_t q = (std::min)(jumps.size() - 1, jumps.size() * 3 / 4);
+  std::nth_element(jumps.begin(), jumps.begin() + std::ptrdiff_t(q), jumps.end());
+  return jumps[q];
+}
+
 // ---- the whole of §4 -------------------------------------------------------------------
 
 inline void check_canyon_values(const std::vector<double>& z, std::size_t n, const char* function)
@@ -825,8 +911,19 @@ std::vector<std::vector<Vec3> > extract_valley_polylines(const Discrete_geometry
   // T(C) filter, then re-chain: a junction left with two lines becomes an inner point.
   Valley_graph kept = vg;
   for(auto& a : kept.adjacency) a.clear();
+  // Contrast filter: the threshold is k × the noise floor, at most 45° (a crease of 45° or more is
+  // kept whatever the noise), and none below a floor of 10° (a clean mesh: its weak lines are real).
+  double min_contrast = 0.;
+  if(o.contrast_threshold > 0) {
+    const double floor = o.noise_floor >= 0 ? o.noise_floor : median_dihedral_angle(g);
+    if(floor >= 10. * CGAL_PI / 180.) min_contrast = (std::min)(45. * CGAL_PI / 180., o.contrast_threshold * floor);
+  }
+  Disc_walk walk;
+  if(min_contrast > 0) walk.stamp.assign(g.number_of_vertices(), 0);
+  const double contrast_radius = 4. * h_fit; // in mean edge lengths of g
   for(const auto& c : chain_polylines(vg))
-    if(saliency(vg, c, h) >= o.saliency_threshold)
+    if(saliency(vg, c, h) >= o.saliency_threshold &&
+       (min_contrast <= 0 || line_contrast(g, vg, c, contrast_radius, walk) >= min_contrast))
       for(std::size_t k = 0; k + 1 < c.size(); ++k) kept.add_segment(c[k], c[k + 1]);
   for(const auto& chain : chain_polylines(kept))
     for(const auto& c : split_at_corners(kept, chain, h)) {
