@@ -136,15 +136,18 @@ PolylineOutputIterator detect_feature_lines(const TriangleMesh& tm, PolylineOutp
       measure.values /= 2.;
       measure.scale /= 2.;
     }
-    internal::Ambrosio_tortorelli<std::decay_t<decltype(g)>, US, ZS> at(
-        g, std::move(measure.values), c, internal::system_solver<US>(np, internal_np::smoothing_solver),
-        internal::system_solver<ZS>(np, internal_np::canyon_solver));
-    internal::iterate(at, np);
-    iterations = at.number_of_iterations();
-    t_canyon = seconds(t2);
-    internal::write_pipeline_outputs(input, g, bool(refined), at, measure.scale, np);
+    std::vector<double> z;
+    { // the solver and its systems are released before the extraction
+      internal::Ambrosio_tortorelli<std::decay_t<decltype(g)>, US, ZS> at(
+          g, std::move(measure.values), c, internal::system_solver<US>(np, internal_np::smoothing_solver),
+          internal::system_solver<ZS>(np, internal_np::canyon_solver));
+      internal::iterate(at, np);
+      iterations = at.number_of_iterations();
+      t_canyon = seconds(t2);
+      internal::write_pipeline_outputs(input, g, bool(refined), at, measure.scale, np);
+      z.assign(at.canyon().data(), at.canyon().data() + at.canyon().size());
+    }
     const auto t3 = Clock::now();
-    const std::vector<double> z(at.canyon().data(), at.canyon().data() + at.canyon().size());
     auto polylines = internal::extract_valley_polylines(g, z, valley);
     t_lines = seconds(t3);
     return polylines;
