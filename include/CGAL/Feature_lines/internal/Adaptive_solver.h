@@ -52,7 +52,7 @@ public:
   bool is_symmetric() const { return state_->symmetric; }
   /// true once the solver has switched to a factorization.
   bool uses_factorization() const { return state_->direct; }
-  /// Krylov iterations done so far by this solver and its copies (for the benchmarks).
+  /// \return the number of Krylov iterations done so far by this solver and its copies (for the benchmarks)
   std::size_t krylov_iterations() const { return state_->krylov.total_iterations(); }
   void set_tolerance(double t) { state_->tolerance = t; }
   double tolerance() const { return state_->tolerance; }
