@@ -225,6 +225,14 @@ TEST(Canyon, BlockKrylovSolvesEveryColumnToTheTolerance)
         csr.row_times_all(i, xk, all.data());
         for(Eigen::Index c = 0; c < k; ++c) EXPECT_EQ(all[std::size_t(c)], csr.row_times(i, xk, c)) << k << " columns";
       }
+      // The preconditioned product is that of the stored vector D^-1 x.
+      Eigen::MatrixXd scaled = xk;
+      for(Eigen::Index i = 0; i < n; ++i) scaled.row(i) *= csr.inverse_diagonal(i);
+      for(Eigen::Index i = 0; i < n; i += 499) {
+        csr.row_times_all<true>(i, xk, all.data());
+        for(Eigen::Index c = 0; c < k; ++c)
+          EXPECT_EQ(all[std::size_t(c)], csr.row_times(i, scaled, c)) << k << " columns, preconditioned";
+      }
     }
     // Too few iterations: reported, not returned as converged.
     Eigen::MatrixXd y = Eigen::MatrixXd::Zero(n, 3);

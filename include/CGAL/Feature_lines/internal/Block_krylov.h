@@ -89,33 +89,25 @@ public:
     return s;
   }
 
-  /// Row i of A times every column of x, into `out` (x.cols() values): one pass over the row serves
-  /// all columns, each summed in the same order as `row_times()`, hence the same bits.
+  /// Row i of A times every column of x, into `out` (x.cols() values): one pass over the row serves all
+  /// columns, each summed in the same order as `row_times()`, hence the same bits. `Preconditioned`:
+  /// row i of A D^-1 instead (D the diagonal), the product with the Jacobi-preconditioned vector D^-1 x
+  /// without storing it; each term is a_ij (d_j^-1 x_j), the bits of the stored vector's product.
+  template <bool Preconditioned = false>
   void row_times_all(Eigen::Index i, const Eigen::MatrixXd& x, double* out) const
   {
     switch(x.cols()) {
-    case 1: row_times_fixed<1, false>(i, x, out); return;
-    case 2: row_times_fixed<2, false>(i, x, out); return;
-    case 3: row_times_fixed<3, false>(i, x, out); return;
-    default:
-      for(Eigen::Index c = 0; c < x.cols(); ++c) out[c] = row_times(i, x, c);
-    }
-  }
-
-  /// Row i of A D^-1 times every column of x (D the diagonal): the product with the Jacobi-preconditioned
-  /// vector D^-1 x, without storing it. Each term is a_ij (d_j^-1 x_j), the bits of the stored vector's product.
-  void row_times_all_preconditioned(Eigen::Index i, const Eigen::MatrixXd& x, double* out) const
-  {
-    switch(x.cols()) {
-    case 1: row_times_fixed<1, true>(i, x, out); return;
-    case 2: row_times_fixed<2, true>(i, x, out); return;
-    case 3: row_times_fixed<3, true>(i, x, out); return;
+    case 1: row_times_fixed<1, Preconditioned>(i, x, out); return;
+    case 2: row_times_fixed<2, Preconditioned>(i, x, out); return;
+    case 3: row_times_fixed<3, Preconditioned>(i, x, out); return;
     default:
       for(Eigen::Index c = 0; c < x.cols(); ++c) {
         const double* xc = x.data() + c * x.rows();
         double s = 0.;
-        for(int k = row_start_[i]; k < row_start_[i + 1]; ++k)
-          s += value_[k] * (inverse_diagonal_[std::size_t(column_[k])] * xc[column_[k]]);
+        for(int k = row_start_[i]; k < row_start_[i + 1]; ++k) {
+          const double xj = xc[column_[k]];
+          s += value_[k] * (Preconditioned ? inverse_diagonal_[std::size_t(column_[k])] * xj : xj);
+        }
         out[c] = s;
       }
     }
@@ -395,7 +387,7 @@ private:
     for_each_block(x.rows(), [&](std::ptrdiff_t block, std::ptrdiff_t begin, std::ptrdiff_t end) {
       std::vector<double> ax(static_cast<std::size_t>(k)), s(static_cast<std::size_t>(3 * k), 0.);
       for(Eigen::Index i = begin; i < end; ++i) {
-        if(preconditioned) A.row_times_all_preconditioned(i, x, ax.data());
+        if(preconditioned) A.row_times_all<true>(i, x, ax.data());
         else A.row_times_all(i, x, ax.data());
         for(Eigen::Index c = 0; c < k; ++c)
           if(active.empty() || active[std::size_t(c)]) f(i, c, ax[std::size_t(c)], &s[std::size_t(3 * c)]);
