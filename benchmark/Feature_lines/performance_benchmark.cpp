@@ -71,7 +71,7 @@ void run(const std::string& name, const Mesh& m)
   t = Clock::now();
   Eigen::MatrixXd u0(Eigen::Index(g.number_of_vertices()), 3);
   for(std::size_t i = 0; i < g.number_of_vertices(); ++i)
-    u0.row(Eigen::Index(i)) = (0.5 / FL::default_edge_length_unit) * g.vertex_normal[i].transpose();
+    u0.row(Eigen::Index(i)) = (0.5 / FL::default_edge_length_unit) * g.vertex_normal(i).transpose();
   const double t_measure = since(t);
   t = Clock::now();
   FL::Default_smoothing_solver u_solver; // copies share their state: these count the iterations' Krylov steps

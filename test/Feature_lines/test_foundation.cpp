@@ -209,7 +209,7 @@ TEST(Contour, FlagsExactlyTheVerticesWithSmallViewAlignment)
   std::size_t flagged = 0;
   const Geometry g(m, get(CGAL::vertex_point, m));
   for(auto v : m.vertices()) {
-    const Vec3 n = g.vertex_normal[g.index(v)];
+    const Vec3 n = g.vertex_normal(g.index(v));
     const Vec3 p(m.point(v).x(), m.point(v).y(), m.point(v).z());
     const double expected = n.dot((Vec3(0.3, -4., 1.) - p).normalized());
     EXPECT_NEAR(a[v], expected, 1e-12);

@@ -77,7 +77,8 @@ public:
   /// (Taken by value: pass a temporary or `std::move` it, and the measure is not copied.)
   Ambrosio_tortorelli(const Geometry& g, Eigen::MatrixXd u0, const Canyon_parameters& p,
                       const USolver& u_solver, const ZSolver& z_solver)
-    : g_(g), p_(p), u0_(std::move(u0)), u_(u0_), z_(Eigen::VectorXd::Ones(Eigen::Index(g.number_of_vertices()))),
+    : g_(g), p_(p), u0_(std::move(u0)), u_(u0_),
+      z_storage_(Eigen::MatrixXd::Ones(Eigen::Index(g.number_of_vertices()), 1)), z_(z_storage_.data(), z_storage_.rows()),
       u_system_(u_solver, g.stiffness, values_, "u-system (3.10)"),
       z_system_(z_solver, g.stiffness, values_, "z-system (3.11)")
   {
@@ -98,6 +99,10 @@ public:
     }
   }
 
+  // The systems and z_ refer to this object's arrays.
+  Ambrosio_tortorelli(const Ambrosio_tortorelli&) = delete;
+  Ambrosio_tortorelli& operator=(const Ambrosio_tortorelli&) = delete;
+
   /// One iteration; returns max_i |z_i^{n+1} - z_i^n|.
   double step()
   {
@@ -108,7 +113,7 @@ public:
   }
 
   const Eigen::MatrixXd& smoothed() const { return u_; }
-  const Eigen::VectorXd& canyon() const { return z_; }
+  Eigen::Map<const Eigen::VectorXd> canyon() const { return {z_storage_.data(), z_storage_.rows()}; }
   const Eigen::MatrixXd& measure() const { return u0_; }
   std::size_t number_of_iterations() const { return iterations_; }
   /// The matrices of (3.10) and (3.11) for the current u and z, in the 1-ring pattern (for tests and
@@ -205,18 +210,23 @@ private:
     parallel_for_each_index(std::ptrdiff_t(F.size()), [&](std::ptrdiff_t f) {
       for(int a = 0; a < 3; ++a)
         for(int b = 0; b < 3; ++b) {
+          if(a == b) continue;
           const std::size_t i = F[std::size_t(f)][a];
           const Eigen::Index k = u_system_.position(Eigen::Index(i), Eigen::Index(F[std::size_t(f)][b]));
-          if(short_rows) face_offset_[std::size_t(f)][3 * a + b] = std::uint16_t(k - row_start[i]);
-          else face_position_[std::size_t(f)][3 * a + b] = int(k);
+          if(short_rows) face_offset_[std::size_t(f)][slot(a, b)] = std::uint16_t(k - row_start[i]);
+          else face_position_[std::size_t(f)][slot(a, b)] = int(k);
         }
     });
   }
 
-  // The position of entry (F[f][a], F[f][b]) in the value array; `row_begin` is where row F[f][a] starts.
+  // Where the entry (corner a, corner b != a) of a face is kept in `face_offset_` or `face_position_`
+  // (the diagonal entries are at `diagonal_position()`).
+  static int slot(int a, int b) { return 2 * a + (b > a ? b - 1 : b); }
+
+  // The position of entry (F[f][a], F[f][b]), a != b, in the value array; `row_begin` is where row F[f][a] starts.
   Eigen::Index value_position(std::size_t f, int a, int b, Eigen::Index row_begin) const
   {
-    return face_position_.empty() ? row_begin + face_offset_[f][3 * a + b] : face_position_[f][3 * a + b];
+    return face_position_.empty() ? row_begin + face_offset_[f][slot(a, b)] : face_position_[f][slot(a, b)];
   }
 
   void solve_u()
@@ -268,15 +278,16 @@ private:
       // G_z(i) / A(i)^2 = ∇z(v_i) / A(i), with the vertex gradient (3.5) (0 where A(i) = 0)
       const Vec3 grad_z = g_.vertex_gradient(std::size_t(i), z_);
       const double coupling = bt * 2. * z_[i] * inverse(g_.ring_area[std::size_t(i)]);
-      const Eigen::Index row_begin = K.outerIndexPtr()[i];
+      const Eigen::Index row_begin = K.outerIndexPtr()[i], diagonal_position = u_system_.diagonal_position(i);
       for(std::size_t f : g_.vertex_faces[std::size_t(i)]) {
         const int a = g_.corner_of(f, std::size_t(i));
         const double d0 = grad_z.dot(g_.hat_gradient[f][0]), d1 = grad_z.dot(g_.hat_gradient[f][1]);
         const double dot[3] = {d0, d1, -(d0 + d1)}; // ⟨∇z, ∇φ_b⟩, the three ∇φ summing to 0
-        for(int b = 0; b < 3; ++b)
-          A[value_position(f, a, b, row_begin)] -= coupling * g_.face_area[f] * dot[b];
+        const double w = coupling * g_.face_area[f];
+        A[diagonal_position] -= w * dot[a];
+        for(int b : {(a + 1) % 3, (a + 2) % 3}) A[value_position(f, a, b, row_begin)] -= w * dot[b];
       }
-      A[u_system_.diagonal_position(i)] += diagonal;
+      A[diagonal_position] += diagonal;
     });
   }
 
@@ -286,7 +297,7 @@ private:
   {
     std::fill(A, A + g_.stiffness.nonZeros(), 0.);
     parallel_for_each_index(z_.size(), [&](std::ptrdiff_t i) {
-      const Eigen::Index row_begin = g_.stiffness.outerIndexPtr()[i];
+      const Eigen::Index row_begin = g_.stiffness.outerIndexPtr()[i], diagonal_position = u_system_.diagonal_position(i);
       for(std::size_t f : g_.vertex_faces[std::size_t(i)]) {
         const auto& t = g_.faces[f];
         double z2 = 0.;
@@ -296,7 +307,7 @@ private:
         for(int b : {(a + 1) % 3, (a + 2) % 3}) {
           const double e = 0.5 * bt * z2 * corner_cot_[f][3 - a - b];
           A[value_position(f, a, b, row_begin)] -= e;
-          A[value_position(f, a, a, row_begin)] += e;
+          A[diagonal_position] += e;
         }
       }
     });
@@ -314,12 +325,10 @@ private:
       const double m = g_.mixed_area[std::size_t(i)];
       z_rhs_(i, 0) = (m > 0 ? m : 1.) * (z_[i] + at / p_.epsilon);
     });
-    z_column_ = z_;
-    start_from_extrapolation(z_column_, z_prev_);
+    start_from_extrapolation(z_storage_, z_prev_);
     timings_.z_assembly += seconds_since(start);
     start = Clock::now();
-    z_system_.solve(z_rhs_, z_column_);
-    z_ = z_column_.col(0);
+    z_system_.solve(z_rhs_, z_storage_);
     timings_.z_solve += seconds_since(start);
   }
 
@@ -341,14 +350,15 @@ private:
   const Geometry& g_;
   Canyon_parameters p_;
   Eigen::MatrixXd u0_, u_;
-  Eigen::VectorXd z_;
-  Eigen::MatrixXd u_rhs_, z_rhs_, z_column_; // reused across iterations
+  Eigen::MatrixXd z_storage_;     // z, as the n x 1 matrix the solver writes in place
+  Eigen::Map<Eigen::VectorXd> z_; // ... seen as a vector
+  Eigen::MatrixXd u_rhs_, z_rhs_; // reused across iterations
   Eigen::MatrixXd u_prev_, z_prev_;          // u^{n-1} and z^{n-1} during an iteration, u^n and z^n after it
   std::vector<double> values_; // the matrix of the system being solved: u's, then z's
   Fixed_pattern_system<USolver> u_system_;
   Fixed_pattern_system<ZSolver> z_system_;
-  std::vector<std::array<std::uint16_t, 9> > face_offset_; // (corner a, corner b) -> offset in row a's values,
-  std::vector<std::array<int, 9> > face_position_;         // or the value's index (rows longer than 65535)
+  std::vector<std::array<std::uint16_t, 6> > face_offset_; // (corner a, corner b != a) -> offset in row a's values,
+  std::vector<std::array<int, 6> > face_position_;         // or the value's index (rows longer than 65535)
   std::vector<std::array<double, 3> > corner_cot_; // SYMMETRIC only: the cotangents of each face
   std::size_t iterations_ = 0;
   Step_timings timings_;

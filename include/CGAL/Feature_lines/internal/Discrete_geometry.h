@@ -135,10 +135,9 @@ public:
   // ---- data, indexed by our contiguous indices ---------------------------------------
   std::vector<vertex_descriptor> vertex_handles;
   Vertex_index_map vertex_index;
-  std::vector<std::size_t> mesh_position;        // position of each vertex in vertices(tm)
-  std::vector<Vec3> points;                      // normalized coordinates
-  std::vector<Vec3> input_points;                // coordinates as given
-  std::vector<std::array<std::size_t, 3> > faces;
+  std::vector<Index_lists::Index> mesh_position; // position of each vertex in vertices(tm)
+  std::vector<Vec3> input_points;                // coordinates as given (the normalized ones are point(i))
+  std::vector<std::array<Index_lists::Index, 3> > faces; // 32-bit: half the memory of size_t
   std::vector<double> face_area;                 // |T|
   // ∇φ of the vertices at corners 0 and 1 of each face; corner 2's is -(∇φ_0 + ∇φ_1), as the three sum
   // to 0 (`hat_gradient_of()`): a third less of the largest per-face array (29 MB at 1.2M faces).
@@ -146,7 +145,6 @@ public:
   std::vector<char> face_is_degenerate;
   std::vector<double> ring_area;                 // A(v) = Σ_{T∋v} |T|, used by (3.5)
   std::vector<double> mixed_area;                // A_M(v), mixed Voronoi, used by (3.6)
-  std::vector<Vec3> vertex_normal;               // area-weighted, unit (0 if undefined)
   std::vector<char> vertex_is_border;
   Index_lists vertex_faces;                      // faces around each vertex, in increasing order
   Sparse_matrix stiffness; // K_ij = -w_ij, K_ii = Σ_j w_ij, w_ij = (cot α_ij + cot β_ij)/2
@@ -154,6 +152,10 @@ public:
   double scale = 1.;       // normalized = scale * (input - center)
   double mean_edge_length = 0.; // in input units
   double bbox_diagonal = 0.;    // in input units
+
+  /// The normalized coordinates of vertex `i`, computed when asked: storing them would cost as much
+  /// memory as the input coordinates, for a subtraction and a product.
+  Vec3 point(std::size_t i) const { return scale * (input_points[i] - center); }
 
   // ---- per-face quantities computed when asked (they are read rarely, and storing them
   // would cost more memory than the rest of the geometry); 0 on degenerate faces -----------
@@ -171,7 +173,7 @@ public:
     std::array<double, 3> cot = {0., 0., 0.};
     if(face_is_degenerate[f]) return cot;
     const auto& t = faces[f];
-    const Vec3 p[3] = {points[t[0]], points[t[1]], points[t[2]]};
+    const Vec3 p[3] = {point(t[0]), point(t[1]), point(t[2])};
     const double nn = std::sqrt(face_cross(f).squaredNorm());
     for(int c = 0; c < 3; ++c) {
       const Vec3 a = p[(c + 1) % 3] - p[c], b = p[(c + 2) % 3] - p[c];
@@ -185,7 +187,7 @@ public:
   std::array<double, 3> corner_angles(std::size_t f) const
   {
     const auto& t = faces[f];
-    const Vec3 p[3] = {points[t[0]], points[t[1]], points[t[2]]};
+    const Vec3 p[3] = {point(t[0]), point(t[1]), point(t[2])};
     std::array<double, 3> angle;
     double longest2 = 0.;
     for(int c = 0; c < 3; ++c) {
@@ -196,6 +198,24 @@ public:
     }
     if(longest2 == 0.) angle = {CGAL_PI / 3, CGAL_PI / 3, CGAL_PI / 3};
     return angle;
+  }
+
+  /// The unit area-weighted normal of vertex `i` (0 where undefined), computed when asked: the
+  /// solver does not read normals, and storing them would add 14 MB at 600K vertices to its peak.
+  Vec3 vertex_normal(std::size_t i) const
+  {
+    Vec3 n = Vec3::Zero();
+    for_each_corner_at(i, [&](std::size_t f, int) { n += face_area[f] * face_normal(f); });
+    const double l = n.norm();
+    return l > 0 ? Vec3(n / l) : Vec3::Zero();
+  }
+
+  /// `vertex_normal(i)` for every vertex.
+  std::vector<Vec3> vertex_normals() const
+  {
+    std::vector<Vec3> n(number_of_vertices());
+    parallel_for_each_index(std::ptrdiff_t(n.size()), [&](std::ptrdiff_t i) { n[std::size_t(i)] = vertex_normal(std::size_t(i)); });
+    return n;
   }
 
   // ---- operators ---------------------------------------------------------------------
@@ -263,11 +283,12 @@ public:
   std::vector<double> mean_curvature() const
   {
     std::vector<double> h(number_of_vertices(), 0.);
+    const std::vector<Vec3> normal = vertex_normals();
     for(int axis = 0; axis < 3; ++axis) {
       Eigen::VectorXd x(number_of_vertices());
-      for(std::size_t i = 0; i < x.size(); ++i) x[i] = points[i][axis];
+      for(std::size_t i = 0; i < x.size(); ++i) x[i] = point(i)[axis];
       const Eigen::VectorXd kx = stiffness * x; // Σ_j w_ij (x_i - x_j)
-      for(std::size_t i = 0; i < h.size(); ++i) h[i] += 0.5 * kx[i] * vertex_normal[i][axis];
+      for(std::size_t i = 0; i < h.size(); ++i) h[i] += 0.5 * kx[i] * normal[i][axis];
     }
     for(std::size_t i = 0; i < h.size(); ++i) h[i] = mixed_area[i] > 0 ? h[i] / mixed_area[i] : 0.;
     return h;
@@ -298,6 +319,10 @@ private:
   {
     std::vector<vertex_descriptor> handles;
     std::vector<Vec3> points_in_mesh_order;
+    // int sparse-matrix indices (each vertex's row has itself and up to 6 entries per face, counted
+    // twice) bound the sizes; the 32-bit face and vertex indices then fit too.
+    if(double(vertex_range(tm).size()) + 6. * double(face_range(tm).size()) > double(INT_MAX))
+      throw std::length_error("CGAL::Feature_lines: the mesh is too large for int sparse-matrix indices");
     handles.reserve(vertex_range(tm).size());
     points_in_mesh_order.reserve(handles.capacity());
     for(vertex_descriptor v : vertex_range(tm)) {
@@ -308,7 +333,10 @@ private:
       handles.push_back(v);
       points_in_mesh_order.push_back(q);
     }
-    mesh_position = hilbert_order(points_in_mesh_order);
+    {
+      const std::vector<std::size_t> order = hilbert_order(points_in_mesh_order);
+      mesh_position.assign(order.begin(), order.end());
+    }
     // In the mesh's order, which keeps its connectivity in cache (4x faster than in ours at 600K vertices).
     std::vector<char> border(handles.size());
     parallel_for_each_index(std::ptrdiff_t(handles.size()), [&](std::ptrdiff_t k) {
@@ -323,16 +351,16 @@ private:
       input_points.push_back(points_in_mesh_order[k]);
       vertex_is_border.push_back(border[k]);
     }
-    std::vector<std::array<std::size_t, 3> > in_mesh_order;
+    std::vector<std::array<Index_lists::Index, 3> > in_mesh_order;
     in_mesh_order.reserve(face_range(tm).size());
     for(face_descriptor f : face_range(tm)) {
-      std::array<std::size_t, 3> t;
+      std::array<Index_lists::Index, 3> t;
       int c = 0;
-      for(vertex_descriptor v : CGAL::vertices_around_face(halfedge(f, tm), tm)) t[c++] = get(vertex_index, v);
+      for(vertex_descriptor v : CGAL::vertices_around_face(halfedge(f, tm), tm)) t[c++] = Index_lists::Index(get(vertex_index, v));
       in_mesh_order.push_back(t);
     }
     // Sorted by first vertex, keeping the mesh's order among equals: a counting sort.
-    auto first_vertex = [](const std::array<std::size_t, 3>& t) { return (std::min)({t[0], t[1], t[2]}); };
+    auto first_vertex = [](const std::array<Index_lists::Index, 3>& t) { return std::size_t((std::min)({t[0], t[1], t[2]})); };
     std::vector<std::size_t> next(handles.size() + 1, 0);
     for(const auto& t : in_mesh_order) ++next[first_vertex(t) + 1];
     for(std::size_t i = 0; i < handles.size(); ++i) next[i + 1] += next[i];
@@ -373,15 +401,13 @@ private:
                                   "or edge lengths overflow double precision");
     scale = (unit_edge_length > 0 && mean_edge_length > 0) ? unit_edge_length / mean_edge_length : 1.;
     if(!std::isfinite(scale) || scale <= 0) scale = 1.;
-    points.resize(input_points.size());
-    for(std::size_t i = 0; i < points.size(); ++i) points[i] = scale * (input_points[i] - center);
   }
 
   // (p1 - p0) x (p2 - p0) on face f: |n| = 2|T|.
   Vec3 face_cross(std::size_t f) const
   {
     const auto& t = faces[f];
-    return (points[t[1]] - points[t[0]]).cross(points[t[2]] - points[t[0]]);
+    return (point(t[1]) - point(t[0])).cross(point(t[2]) - point(t[0]));
   }
 
   void compute_faces()
@@ -393,7 +419,7 @@ private:
     parallel_for_each_index(std::ptrdiff_t(nf), [&](std::ptrdiff_t fi) {
       const std::size_t f = std::size_t(fi);
       const auto& t = faces[f];
-      const Vec3 p[3] = {points[t[0]], points[t[1]], points[t[2]]};
+      const Vec3 p[3] = {point(t[0]), point(t[1]), point(t[2])};
       const Vec3 n = face_cross(f);
       double longest2 = 0.;
       for(int c = 0; c < 3; ++c) longest2 = (std::max)(longest2, (p[(c + 1) % 3] - p[c]).squaredNorm());
@@ -444,16 +470,12 @@ private:
     const std::size_t nv = number_of_vertices();
     ring_area.assign(nv, 0.);
     mixed_area.assign(nv, 0.);
-    vertex_normal.assign(nv, Vec3::Zero());
     parallel_for_each_index(std::ptrdiff_t(nv), [&](std::ptrdiff_t vi) {
       const std::size_t i = std::size_t(vi);
       for_each_corner_at(i, [&](std::size_t f, int c) {
         ring_area[i] += face_area[f];
-        vertex_normal[i] += face_area[f] * face_normal(f);
         mixed_area[i] += mixed_corner_area(f, c, cot[f]);
       });
-      const double l = vertex_normal[i].norm();
-      vertex_normal[i] = l > 0 ? Vec3(vertex_normal[i] / l) : Vec3::Zero();
     });
   }
 
@@ -466,8 +488,8 @@ private:
     if(cot[c] < 0) return 0.5 * face_area[f];
     if(cot[j] < 0 || cot[k] < 0) return 0.25 * face_area[f];
     const auto& t = faces[f];
-    const double e_ck = (points[t[k]] - points[t[c]]).squaredNorm(); // opposite corner j
-    const double e_cj = (points[t[j]] - points[t[c]]).squaredNorm(); // opposite corner k
+    const double e_ck = (point(t[k]) - point(t[c])).squaredNorm(); // opposite corner j
+    const double e_cj = (point(t[j]) - point(t[c])).squaredNorm(); // opposite corner k
     return (e_ck * cot[j] + e_cj * cot[k]) / 8.;
   }
 
@@ -479,8 +501,6 @@ private:
   void assemble_stiffness(const std::vector<std::array<double, 3> >& cot)
   {
     const std::size_t nv = number_of_vertices();
-    if(double(nv) + 6. * double(faces.size()) > double(INT_MAX))
-      throw std::length_error("CGAL::Feature_lines: the mesh is too large for int sparse-matrix indices");
     stiffness.resize(Eigen::Index(nv), Eigen::Index(nv));
     int* outer = stiffness.outerIndexPtr();
     // The columns of each block of vertices, one after another, then copied in place.

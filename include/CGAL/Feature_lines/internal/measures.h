@@ -34,7 +34,7 @@ std::vector<double> view_alignment(const Geometry& g, const Vec3& camera, const 
 template <class Geometry>
 std::vector<double> view_alignment(const Geometry& g, const Vec3& camera)
 {
-  return view_alignment(g, camera, g.vertex_normal);
+  return view_alignment(g, camera, g.vertex_normals());
 }
 
 /// The vertex normals after `passes` passes of averaging: each vertex takes the area-weighted sum of the
@@ -43,7 +43,7 @@ std::vector<double> view_alignment(const Geometry& g, const Vec3& camera)
 template <class Geometry>
 std::vector<Vec3> smoothed_vertex_normals(const Geometry& g, int passes)
 {
-  std::vector<Vec3> n = g.vertex_normal;
+  std::vector<Vec3> n = g.vertex_normals();
   std::vector<Vec3> sum(n.size());
   for(int pass = 0; pass < passes; ++pass) {
     std::fill(sum.begin(), sum.end(), Vec3::Zero());

@@ -74,7 +74,8 @@ std::optional<Refinement> refine(const Geometry& g, int levels)
   Refinement r;
   r.input_vertices = g.number_of_vertices();
   std::vector<Vec3> points = g.input_points;
-  std::vector<std::array<std::size_t, 3> > faces = g.faces;
+  std::vector<std::array<std::size_t, 3> > faces;
+  for(const auto& t : g.faces) faces.push_back({t[0], t[1], t[2]});
   for(int level = 0; level < levels; ++level) {
     std::map<std::pair<std::size_t, std::size_t>, std::size_t> midpoint_of;
     auto midpoint = [&](std::size_t a, std::size_t b) {

@@ -210,7 +210,7 @@ bool fit_quadratic(const Geometry& g, const std::vector<double>& z, std::size_t 
   Eigen::VectorXd rhs(ring.size());
   Eigen::Index r = 0;
   for(std::size_t j : ring) {
-    const Vec3 d = (g.points[j] - g.points[i]) / h; // ξ, η in mean edge lengths
+    const Vec3 d = (g.point(j) - g.point(i)) / h; // ξ, η in mean edge lengths
     const double xi = d.dot(t1), eta = d.dot(t2);
     m.row(r) << xi * xi, 2 * xi * eta, eta * eta, xi, eta;
     rhs[r++] = z[j] - z[i]; // z̄_j = z_j - z_i
@@ -227,7 +227,7 @@ Valley_frame fit_valley_frame(const Geometry& g, const Valley_roi& t, const std:
                               std::size_t i, double h)
 {
   Valley_frame f;
-  const Vec3 n = g.vertex_normal[i];
+  const Vec3 n = g.vertex_normal(i);
   if(n.squaredNorm() < 0.5) return f; // no normal, no tangent plane
   const Vec3 axis = std::abs(n[0]) < 0.6 ? Vec3::UnitX() : Vec3::UnitY();
   f.t1 = n.cross(axis).normalized();
@@ -317,7 +317,7 @@ long edge_valley_point(Valley_graph& vg, const Geometry& g, const Valley_roi& t,
   const double mi = fi.mu1;
   const double mj = fi.e1.dot(fj.e1) < 0 ? -fj.mu1 : fj.mu1;  // coherent ẽ1^j
   const Vec3 ej = fi.e1.dot(fj.e1) < 0 ? Vec3(-fj.e1) : fj.e1;
-  const Vec3 d = g.points[j] - g.points[i];
+  const Vec3 d = g.point(j) - g.point(i);
   if(mi * mj > 0) return -1;                                   // (4.3)
   if(mi * d.dot(fi.e1) > 0 || mj * (-d).dot(ej) > 0) return -1; // (4.4)
   const double wi = std::abs(mj), wj = std::abs(mi);          // weight of v_i is |μ1^j|
@@ -349,7 +349,7 @@ void trace_edge_valleys(Valley_graph& vg, const Geometry& g, const Valley_roi& t
     if(p.size() == 2) vg.add_segment(p[0], p[1]);
     if(p.size() == 3) {
       const Vec3 centroid = (g.input_points[c[0]] + g.input_points[c[1]] + g.input_points[c[2]]) / 3.;
-      const std::size_t m = vg.node({2, f, f}, {centroid, (z[c[0]] + z[c[1]] + z[c[2]]) / 3., c, 3, Vec3::Zero()});
+      const std::size_t m = vg.node({2, f, f}, {centroid, (z[c[0]] + z[c[1]] + z[c[2]]) / 3., {c[0], c[1], c[2]}, 3, Vec3::Zero()});
       for(std::size_t q : p) vg.add_segment(q, m);
     }
   }
@@ -368,7 +368,7 @@ bool ring_exit_value(const Geometry& g, const std::vector<double>& z, const Vall
     const auto& c = g.faces[fi];
     const int k = c[0] == i ? 0 : c[1] == i ? 1 : 2;
     const std::size_t a = c[(k + 1) % 3], b = c[(k + 2) % 3];
-    const Vec3 da = g.points[a] - g.points[i], db = g.points[b] - g.points[i];
+    const Vec3 da = g.point(a) - g.point(i), db = g.point(b) - g.point(i);
     const Eigen::Vector2d pa(da.dot(f.t1), da.dot(f.t2)), pb(db.dot(f.t1), db.dot(f.t2));
     // s u = pa + r (pb - pa), s > 0, r in [0, 1]
     const Eigen::Vector2d e = pb - pa;
@@ -436,7 +436,7 @@ void trace_vertex_valleys(Valley_graph& vg, const Geometry& g, const Valley_roi&
   std::vector<double> across(t.number_of_edge_indices(), 2.);
   t.for_each_edge([&](std::size_t e, std::size_t i, std::size_t j) {
     if(is_valley(i) && is_valley(j))
-      across[e] = across_valley((g.points[j] - g.points[i]).normalized(), t.frame(i), t.frame(j));
+      across[e] = across_valley((g.point(j) - g.point(i)).normalized(), t.frame(i), t.frame(j));
   });
   for(std::size_t f : faces_inside(g, t, is_valley)) { // only these can have three qualifying edges
     const auto& c = g.faces[f];
@@ -833,11 +833,11 @@ double normal_jump(const Geometry& g, std::size_t i, const Vec3& across, double 
   w.stamp[i] = ++w.tag;
   for(std::size_t k = 0; k < w.front.size(); ++k) {
     const std::size_t v = w.front[k];
-    const double s = (g.points[v] - g.points[i]).dot(across);
-    if(std::abs(s) > r / 8) side[s > 0] += g.ring_area[v] * g.vertex_normal[v];
+    const double s = (g.point(v) - g.point(i)).dot(across);
+    if(std::abs(s) > r / 8) side[s > 0] += g.ring_area[v] * g.vertex_normal(v);
     one_ring(g, v, w.ring);
     for(std::size_t j : w.ring)
-      if(w.stamp[j] != w.tag && (g.points[j] - g.points[i]).squaredNorm() <= r * r) { w.stamp[j] = w.tag; w.front.push_back(j); }
+      if(w.stamp[j] != w.tag && (g.point(j) - g.point(i)).squaredNorm() <= r * r) { w.stamp[j] = w.tag; w.front.push_back(j); }
   }
   if(side[0].squaredNorm() == 0. || side[1].squaredNorm() == 0.) return 0.;
   return std::acos((std::max)(-1., (std::min)(1., side[0].normalized().dot(side[1].normalized()))));
@@ -854,7 +854,7 @@ double line_contrast(const Geometry& g, const Valley_graph& vg, const std::vecto
     if(a.support_size != 1) continue;
     const std::size_t i = a.support[0];
     const Vec3 tangent = vg.nodes[c[(std::min)(k + 1, c.size() - 1)]].point - vg.nodes[c[k > 0 ? k - 1 : 0]].point;
-    const Vec3 across = g.vertex_normal[i].cross(tangent);
+    const Vec3 across = g.vertex_normal(i).cross(tangent);
     if(across.squaredNorm() > 0.) jumps.push_back(normal_jump(g, i, across.normalized(), r, w));
   }
   if(jumps.empty()) return std::numeric_limits<double>::infinity();
@@ -887,7 +887,7 @@ std::vector<std::vector<Vec3> > extract_valley_polylines(const Discrete_geometry
   check_canyon_values(z, g.number_of_vertices(), "extract_valley_lines");
   std::vector<std::vector<Vec3> > lines;
   const double h = g.mean_edge_length;         // input units
-  const double h_fit = g.mean_edge_length * g.scale; // the same length in g.points units
+  const double h_fit = g.mean_edge_length * g.scale; // the same length in g.point() units
   if(g.faces.empty() || !(h > 0)) return lines;
 
   Valley_roi t = valley_roi(g, z, o.roi_threshold);
