@@ -52,6 +52,12 @@ public:
   bool is_symmetric() const { return state_->symmetric; }
   /// true once the solver has switched to a factorization.
   bool uses_factorization() const { return state_->direct; }
+  /// \cond SKIP_IN_MANUAL
+  /// Makes `other` use this solver's Krylov work vectors; for two solvers that never solve at the same
+  /// time (those of one `Canyon_function`).
+  void share_work_vectors_with(Adaptive_sparse_solver& other) { state_->krylov.share_work_vectors_with(other.state_->krylov); }
+  /// \endcond
+
   /// \return the number of Krylov iterations done so far by this solver and its copies (for the benchmarks)
   std::size_t krylov_iterations() const { return state_->krylov.total_iterations(); }
   void set_tolerance(double t) { state_->tolerance = t; }
@@ -91,10 +97,11 @@ public:
   }
 
   /// Solves for each column of `B` with the matrix of the last `factor()`, all columns at once.
-  /// \param B the right-hand sides, one per column
+  /// \param B the right-hand sides, one per column (a matrix, or an expression evaluated where it is read)
   /// \param X the starting guess on input (same size as `B`), the solutions on output
   /// \return false if even the factorization fails
-  bool solve_columns(const Eigen::MatrixXd& B, Eigen::MatrixXd& X)
+  template <class RightHandSides>
+  bool solve_columns(const Eigen::MatrixBase<RightHandSides>& B, Eigen::MatrixXd& X)
   {
     State& s = *state_;
     if(!s.direct) {

@@ -92,6 +92,7 @@ public:
                                   "its solver must not be a symmetric-only solver");
     declare_symmetry(u_system_.solver(), p_.discretization == Smoothing_discretization::SYMMETRIC, 0);
     declare_symmetry(z_system_.solver(), true, 0);
+    share_work_vectors(u_system_.solver(), z_system_.solver(), 0); // the systems are solved one after the other
     cache_face_positions();
     if(p_.discretization == Smoothing_discretization::SYMMETRIC) {
       corner_cot_.resize(g.number_of_faces());
@@ -195,6 +196,12 @@ private:
   template <class Solver>
   static void declare_symmetry(Solver&, bool, long) {}
 
+  template <class Solver> // solvers that can share their work vectors
+  static auto share_work_vectors(Solver& a, Solver& b, int) -> decltype(a.share_work_vectors_with(b), void())
+  { a.share_work_vectors_with(b); }
+  template <class A, class B>
+  static void share_work_vectors(A&, B&, long) {}
+
   void cache_face_positions()
   {
     // Both systems have the stiffness pattern, so one table of positions serves both. Each is kept as
@@ -233,17 +240,18 @@ private:
   {
     auto start = Clock::now();
     assemble_u(u_system_.values());
-    const double gt = p_.gamma * p_.time_step;
-    u_rhs_ = u_ + gt * u0_;
-    if(p_.discretization == Smoothing_discretization::SYMMETRIC)
-      parallel_for_each_index(u_rhs_.rows(), [&](std::ptrdiff_t i) {
-        const double m = g_.mixed_area[std::size_t(i)];
-        if(m > 0) u_rhs_.row(i) *= m;
-      });
     timings_.u_assembly += seconds_since(start);
     start = Clock::now();
     start_from_extrapolation(u_, u_prev_);
-    u_system_.solve(u_rhs_, u_);
+    // The right-hand side u^n + γΔt u0 (times A_M in SYMMETRIC) is evaluated where the solver reads
+    // it, u^n being in u_prev_ now: not stored, an n x k array less.
+    const double gt = p_.gamma * p_.time_step;
+    const bool lumped_mass = p_.discretization == Smoothing_discretization::SYMMETRIC;
+    u_system_.solve(Eigen::MatrixXd::NullaryExpr(u_.rows(), u_.cols(), [this, gt, lumped_mass](Eigen::Index i, Eigen::Index c) {
+      const double b = u_prev_(i, c) + gt * u0_(i, c);
+      const double m = g_.mixed_area[std::size_t(i)];
+      return lumped_mass && m > 0 ? b * m : b;
+    }), u_);
     timings_.u_solve += seconds_since(start);
   }
 
@@ -319,16 +327,14 @@ private:
   {
     auto start = Clock::now();
     assemble_z(z_system_.values());
-    const double at = p_.alpha * p_.time_step;
-    z_rhs_.resize(z_.size(), 1);
-    parallel_for_each_index(z_.size(), [&](std::ptrdiff_t i) {
-      const double m = g_.mixed_area[std::size_t(i)];
-      z_rhs_(i, 0) = (m > 0 ? m : 1.) * (z_[i] + at / p_.epsilon);
-    });
-    start_from_extrapolation(z_storage_, z_prev_);
     timings_.z_assembly += seconds_since(start);
     start = Clock::now();
-    z_system_.solve(z_rhs_, z_storage_);
+    start_from_extrapolation(z_storage_, z_prev_);
+    const double at = p_.alpha * p_.time_step;
+    z_system_.solve(Eigen::MatrixXd::NullaryExpr(z_.size(), 1, [this, at](Eigen::Index i, Eigen::Index) { // z^n is in z_prev_
+      const double m = g_.mixed_area[std::size_t(i)];
+      return (m > 0 ? m : 1.) * (z_prev_(i, 0) + at / p_.epsilon);
+    }), z_storage_);
     timings_.z_solve += seconds_since(start);
   }
 
@@ -352,7 +358,6 @@ private:
   Eigen::MatrixXd u0_, u_;
   Eigen::MatrixXd z_storage_;     // z, as the n x 1 matrix the solver writes in place
   Eigen::Map<Eigen::VectorXd> z_; // ... seen as a vector
-  Eigen::MatrixXd u_rhs_, z_rhs_; // reused across iterations
   Eigen::MatrixXd u_prev_, z_prev_;          // u^{n-1} and z^{n-1} during an iteration, u^n and z^n after it
   std::vector<double> values_; // the matrix of the system being solved: u's, then z's
   Fixed_pattern_system<USolver> u_system_;

@@ -18,6 +18,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <memory>
 #include <vector>
 
 namespace CGAL {
@@ -77,13 +78,15 @@ public:
     invert_diagonal(diagonal, nullptr, std::size_t(n));
   }
 
+  typedef Eigen::Ref<const Eigen::MatrixXd> Columns; // a matrix, or a map of one, without a copy
+
   Eigen::Index rows() const { return n_; }
   double inverse_diagonal(Eigen::Index i) const { return inverse_diagonal_[std::size_t(i)]; }
 
   /// Row i of A times column c of x.
-  double row_times(Eigen::Index i, const Eigen::MatrixXd& x, Eigen::Index c) const
+  double row_times(Eigen::Index i, const Columns& x, Eigen::Index c) const
   {
-    const double* xc = x.data() + c * x.rows();
+    const double* xc = x.data() + c * x.outerStride();
     double s = 0.;
     for(int k = row_start_[i]; k < row_start_[i + 1]; ++k) s += value_[k] * xc[column_[k]];
     return s;
@@ -94,7 +97,7 @@ public:
   /// row i of A D^-1 instead (D the diagonal), the product with the Jacobi-preconditioned vector D^-1 x
   /// without storing it; each term is a_ij (d_j^-1 x_j), the bits of the stored vector's product.
   template <bool Preconditioned = false>
-  void row_times_all(Eigen::Index i, const Eigen::MatrixXd& x, double* out) const
+  void row_times_all(Eigen::Index i, const Columns& x, double* out) const
   {
     switch(x.cols()) {
     case 1: row_times_fixed<1, Preconditioned>(i, x, out); return;
@@ -102,7 +105,7 @@ public:
     case 3: row_times_fixed<3, Preconditioned>(i, x, out); return;
     default:
       for(Eigen::Index c = 0; c < x.cols(); ++c) {
-        const double* xc = x.data() + c * x.rows();
+        const double* xc = x.data() + c * x.outerStride();
         double s = 0.;
         for(int k = row_start_[i]; k < row_start_[i + 1]; ++k) {
           const double xj = xc[column_[k]];
@@ -122,10 +125,10 @@ public:
 
 private:
   template <int K, bool Preconditioned>
-  void row_times_fixed(Eigen::Index i, const Eigen::MatrixXd& x, double* out) const
+  void row_times_fixed(Eigen::Index i, const Columns& x, double* out) const
   {
     const double* x0 = x.data();
-    const Eigen::Index n = x.rows();
+    const Eigen::Index n = x.outerStride();
     double s[K] = {};
     for(int k = row_start_[i]; k < row_start_[i + 1]; ++k) {
       const double a = value_[k];
@@ -199,21 +202,23 @@ class Block_krylov
 public:
   /// Relative residual |b - A x| <= tolerance |b| for every column, within `max_iterations`.
   /// `x` holds the starting guess. Returns false if a column does not converge or breaks down.
-  bool conjugate_gradient(const Csr_matrix& A, const Eigen::MatrixXd& b, Eigen::MatrixXd& x, double tolerance,
+  template <class RightHandSides> // a matrix or an expression
+  bool conjugate_gradient(const Csr_matrix& A, const RightHandSides& b, Eigen::MatrixXd& x, double tolerance,
                           int max_iterations)
   {
     const Eigen::Index n = A.rows(), k = b.cols();
     resize(n, k, 3, 3);
     // The preconditioned residual z = D^-1 r is formed where it is read, not stored (the same bits).
-    Eigen::MatrixXd &r = w_[0], &p = w_[1], &q = w_[2];
+    Eigen::Map<Eigen::MatrixXd> r = work(0), p = work(1), q = work(2);
     // r = b - A x, p = z; sums (r, z), (r, r), (b, b)
     run_product(A, x, 3, [&](Eigen::Index i, Eigen::Index c, double ax, double* s) {
-      r(i, c) = b(i, c) - ax;
+      const double bi = b(i, c); // read once: b may be an expression
+      r(i, c) = bi - ax;
       const double z = A.inverse_diagonal(i) * r(i, c);
       p(i, c) = z;
       s[0] += r(i, c) * z;
       s[1] += r(i, c) * r(i, c);
-      s[2] += b(i, c) * b(i, c);
+      s[2] += bi * bi;
     });
     std::vector<double> rz = column_sums(0), bound = column_sums(2);
     std::vector<char> active = not_converged(column_sums(1), scaled(bound, tolerance * tolerance));
@@ -253,19 +258,21 @@ public:
   }
 
   /// The same contract for a general (non-symmetric) matrix, with BiCGSTAB.
-  bool bicgstab(const Csr_matrix& A, const Eigen::MatrixXd& b, Eigen::MatrixXd& x, double tolerance,
+  template <class RightHandSides> // a matrix or an expression
+  bool bicgstab(const Csr_matrix& A, const RightHandSides& b, Eigen::MatrixXd& x, double tolerance,
                 int max_iterations)
   {
     const Eigen::Index n = A.rows(), k = b.cols();
     resize(n, k, 3, 5);
     // Right-preconditioned by D: the vectors D^-1 p and D^-1 s are formed inside the passes that read
     // them, not stored (2 fewer vectors, the same bits).
-    Eigen::MatrixXd &r = w_[0], &r_hat = w_[1], &p = w_[2], &v = w_[3], &t = w_[4];
+    Eigen::Map<Eigen::MatrixXd> r = work(0), r_hat = work(1), p = work(2), v = work(3), t = work(4);
     run_product(A, x, 3, [&](Eigen::Index i, Eigen::Index c, double ax, double* s) { // r = r_hat = b - A x, p = v = 0
-      r(i, c) = r_hat(i, c) = b(i, c) - ax;
+      const double bi = b(i, c); // read once: b may be an expression
+      r(i, c) = r_hat(i, c) = bi - ax;
       p(i, c) = v(i, c) = 0.;
       s[0] += r(i, c) * r(i, c);
-      s[1] += b(i, c) * b(i, c);
+      s[1] += bi * bi;
     });
     std::vector<double> rho = column_sums(0), bound = column_sums(1);
     std::vector<char> active = not_converged(rho, scaled(bound, tolerance * tolerance));
@@ -324,6 +331,10 @@ public:
   /// Krylov iterations done so far, all calls together (for the benchmarks).
   std::size_t total_iterations() const { return iterations_; }
 
+  /// Makes `other` use this object's work vectors: for solvers that never run at the same time, such
+  /// as those of the u- and z-systems (the z-system's 3 vectors then cost nothing).
+  void share_work_vectors_with(Block_krylov& other) { other.work_ = work_; }
+
 private:
   static std::vector<double> scaled(std::vector<double> v, double f)
   {
@@ -338,11 +349,18 @@ private:
     return a;
   }
 
-  // The first `vectors` work vectors, n x k (conjugate gradients use 3 of them, BiCGSTAB 5).
+  // The first `vectors` work vectors, n x k (conjugate gradients use 3 of them, BiCGSTAB 5). Their
+  // buffers only grow, so that a shared one serves both systems without an allocation per solve.
   void resize(Eigen::Index n, Eigen::Index k, int sums, std::size_t vectors)
   {
-    for(std::size_t v = 0; v < vectors; ++v)
-      if(w_[v].rows() != n || w_[v].cols() != k) w_[v].resize(n, k);
+    for(std::size_t v = 0; v < vectors; ++v) {
+      std::vector<double>& buffer = (*work_)[v];
+      if(buffer.size() < std::size_t(n * k)) {
+        std::vector<double>().swap(buffer); // not copied into the larger one
+        buffer.resize(std::size_t(n * k));
+      }
+    }
+    n_ = n;
     blocks_ = number_of_blocks(n);
     k_ = k;
     partial_.reserve(std::size_t(blocks_ * k * sums));
@@ -378,7 +396,7 @@ private:
   // `run()` for a pass that needs A x: row by row, f(i, c, (A x)(i, c), sums of block) for each active
   // column c, with the row read once for all columns. Each column's sums add up in row order, as in `run()`.
   template <class F>
-  void run_product(const Csr_matrix& A, const Eigen::MatrixXd& x, int sums, const F& f,
+  void run_product(const Csr_matrix& A, const Csr_matrix::Columns& x, int sums, const F& f,
                    const std::vector<char>& active = {}, bool preconditioned = false)
   {
     const Eigen::Index k = x.cols();
@@ -405,9 +423,12 @@ private:
     return total;
   }
 
-  std::array<Eigen::MatrixXd, 5> w_;
+  // Work vector q as an n x k matrix (after `resize()`).
+  Eigen::Map<Eigen::MatrixXd> work(std::size_t q) { return {(*work_)[q].data(), n_, k_}; }
+
+  std::shared_ptr<std::array<std::vector<double>, 5> > work_ = std::make_shared<std::array<std::vector<double>, 5> >();
   std::vector<double> partial_;
-  Eigen::Index blocks_ = 0, k_ = 0;
+  Eigen::Index n_ = 0, blocks_ = 0, k_ = 0;
   int sums_ = 0;
   std::size_t iterations_ = 0;
 };

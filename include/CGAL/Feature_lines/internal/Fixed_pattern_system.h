@@ -105,7 +105,9 @@ public:
   bool stores_lower_triangle_only() const { return lower_only_; }
 
   /// Solves A x = b, A with the values in `values()`, for each column of `b`; `x` holds the previous solution on input.
-  void solve(const Eigen::MatrixXd& b, Eigen::MatrixXd& x)
+  /// `b` may be an expression, evaluated where the solver reads it.
+  template <class RightHandSide>
+  void solve(const Eigen::MatrixBase<RightHandSide>& b, Eigen::MatrixXd& x)
   {
     if constexpr(Has_factor_rows<Solver>::value) {
       if(!solver_.factor_rows(pattern_.rows(), pattern_.outerIndexPtr(), pattern_.innerIndexPtr(), values_.data(),
