@@ -63,38 +63,11 @@ bool reset_peak_rss()
 
 void run(const std::string& name, const Mesh& m)
 {
-  const double rss0 = peak_rss_mb();
-  // Stages, timed one by one on the same internal objects the pipeline uses.
-  auto t = Clock::now();
-  const FL::internal::Discrete_geometry<Mesh> g(m, get(CGAL::vertex_point, m), FL::default_edge_length_unit);
-  const double t_geometry = since(t);
-  t = Clock::now();
-  Eigen::MatrixXd u0(Eigen::Index(g.number_of_vertices()), 3);
-  for(std::size_t i = 0; i < g.number_of_vertices(); ++i)
-    u0.row(Eigen::Index(i)) = (0.5 / FL::default_edge_length_unit) * g.vertex_normal(i).transpose();
-  const double t_measure = since(t);
-  t = Clock::now();
-  FL::Default_smoothing_solver u_solver; // copies share their state: these count the iterations' Krylov steps
-  FL::Default_canyon_solver z_solver;
-  FL::internal::Ambrosio_tortorelli<FL::internal::Discrete_geometry<Mesh>, FL::Default_smoothing_solver,
-                                    FL::Default_canyon_solver>
-      at(g, u0, FL::internal::Canyon_parameters(), u_solver, z_solver);
-  const double t_setup = since(t);
-  t = Clock::now();
-  const int iterations = int(FL::internal::default_number_of_iterations);
-  for(int i = 0; i < iterations; ++i) at.step();
-  const double t_iteration = since(t) / iterations;
-  const FL::internal::Step_timings split = at.timings();
-  t = Clock::now();
-  const std::vector<double> z(at.canyon().data(), at.canyon().data() + at.canyon().size());
-  const auto lines = FL::internal::extract_valley_polylines(g, z, FL::internal::Valley_options());
-  const double t_lines = since(t);
-  const double rss_stages = peak_rss_mb();
-
-  // End to end, default parameters, from the loaded mesh to polylines, with its own peak memory.
+  // End to end, default parameters, from the loaded mesh to polylines, with its own peak memory; first,
+  // so that no earlier run's freed memory is reused and hides part of the peak.
   const bool peak_reset = reset_peak_rss();
   const double rss_before = status_mb("VmRSS:");
-  t = Clock::now();
+  auto t = Clock::now();
   std::vector<std::vector<K::Point_3> > out;
   FL::detect_feature_lines(m, std::back_inserter(out));
   const double t_total = since(t);
@@ -110,6 +83,36 @@ void run(const std::string& name, const Mesh& m)
 #endif
   const double t_total_1 = since(t);
   const bool same = out == out_1;
+
+  // Stages, timed one by one on the same internal objects the pipeline uses (after the end-to-end
+  // run, whose peak their objects would otherwise raise).
+  const bool stage_peak_reset = reset_peak_rss();
+  const double rss0 = stage_peak_reset ? status_mb("VmRSS:") : peak_rss_mb();
+  t = Clock::now();
+  const FL::internal::Discrete_geometry<Mesh> g(m, get(CGAL::vertex_point, m), FL::default_edge_length_unit);
+  const double t_geometry = since(t);
+  t = Clock::now();
+  Eigen::MatrixXd u0(Eigen::Index(g.number_of_vertices()), 3);
+  for(std::size_t i = 0; i < g.number_of_vertices(); ++i)
+    u0.row(Eigen::Index(i)) = (0.5 / FL::default_edge_length_unit) * g.vertex_normal(i).transpose();
+  const double t_measure = since(t);
+  t = Clock::now();
+  FL::Default_smoothing_solver u_solver; // copies share their state: these count the iterations' Krylov steps
+  FL::Default_canyon_solver z_solver;
+  FL::internal::Ambrosio_tortorelli<FL::internal::Discrete_geometry<Mesh>, FL::Default_smoothing_solver,
+                                    FL::Default_canyon_solver>
+      at(g, std::move(u0), FL::internal::Canyon_parameters(), u_solver, z_solver);
+  const double t_setup = since(t);
+  t = Clock::now();
+  const int iterations = int(FL::internal::default_number_of_iterations);
+  for(int i = 0; i < iterations; ++i) at.step();
+  const double t_iteration = since(t) / iterations;
+  const FL::internal::Step_timings split = at.timings();
+  t = Clock::now();
+  const std::vector<double> z(at.canyon().data(), at.canyon().data() + at.canyon().size());
+  const auto lines = FL::internal::extract_valley_polylines(g, z, FL::internal::Valley_options());
+  const double t_lines = since(t);
+  const double rss_stages = stage_peak_reset ? status_mb("VmHWM:") : peak_rss_mb();
 
   t = Clock::now();
   auto sharp = get(CGAL::dynamic_edge_property_t<bool>(), m);

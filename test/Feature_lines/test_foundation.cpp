@@ -122,7 +122,7 @@ TEST(Laplacian, OfLinearFunctionIsZeroInsideAnIrregularPlanarMesh)
   Mesh m = test_meshes::to_mesh<Mesh>(test_meshes::jittered_grid(16, 0.35));
   const Geometry g(m, get(CGAL::vertex_point, m));
   Eigen::VectorXd f(g.number_of_vertices());
-  for(std::size_t i = 0; i < g.number_of_vertices(); ++i) f[i] = 2 * g.points[i].x() - 3 * g.points[i].y() + 1;
+  for(std::size_t i = 0; i < g.number_of_vertices(); ++i) f[i] = 2 * g.point(i).x() - 3 * g.point(i).y() + 1;
   const Eigen::VectorXd l = g.laplacian(f);
   std::size_t inner = 0;
   for(std::size_t i = 0; i < g.number_of_vertices(); ++i)
@@ -136,7 +136,7 @@ TEST(Gradient, OfLinearFunctionIsExactOnEveryFace)
   const Geometry g(m, get(CGAL::vertex_point, m));
   const Vec3 a(0.3, -1.2, 2.);
   std::vector<double> f;
-  for(const Vec3& p : g.points) f.push_back(a.dot(p) + 5.);
+  for(std::size_t i = 0; i < g.number_of_vertices(); ++i) f.push_back(a.dot(g.point(i)) + 5.);
   for(std::size_t t = 0; t < g.number_of_faces(); ++t) {
     const Vec3 n = g.face_normal(t);
     const Vec3 expected = a - a.dot(n) * n; // tangential part of the ambient gradient
@@ -146,7 +146,7 @@ TEST(Gradient, OfLinearFunctionIsExactOnEveryFace)
   Mesh plane = test_meshes::to_mesh<Mesh>(test_meshes::jittered_grid(8, 0.3));
   const Geometry gp(plane, get(CGAL::vertex_point, plane));
   std::vector<double> fp;
-  for(const Vec3& p : gp.points) fp.push_back(a.dot(p));
+  for(std::size_t i = 0; i < gp.number_of_vertices(); ++i) fp.push_back(a.dot(gp.point(i)));
   for(const Vec3& grad : gp.vertex_gradients(fp)) EXPECT_LT((grad - Vec3(a.x(), a.y(), 0.)).norm(), 1e-12);
 }
 
@@ -190,7 +190,7 @@ TEST(Divergence, OfGradientIsTheLaplacian)
   Mesh m = test_meshes::to_mesh<Mesh>(test_meshes::torus(24, 10));
   const Geometry g(m, get(CGAL::vertex_point, m));
   Eigen::VectorXd f(g.number_of_vertices());
-  for(std::size_t i = 0; i < g.number_of_vertices(); ++i) f[i] = std::sin(3 * g.points[i].x()) + g.points[i].z();
+  for(std::size_t i = 0; i < g.number_of_vertices(); ++i) f[i] = std::sin(3 * g.point(i).x()) + g.point(i).z();
   std::vector<Vec3> grad;
   for(std::size_t t = 0; t < g.number_of_faces(); ++t) grad.push_back(g.face_gradient(t, f));
   const Eigen::VectorXd d = g.divergence(grad), l = g.laplacian(f);

@@ -93,7 +93,7 @@ Pipeline_measure pipeline_measure(const Geometry& g, const InputGeometry& input,
       const double s = measure_scale(np, 0.5 / h);
       Eigen::MatrixXd values(Eigen::Index(g.number_of_vertices()), 3);
       for(std::size_t i = 0; i < g.number_of_vertices(); ++i) values.row(Eigen::Index(i)) = s * g.vertex_normal(i).transpose();
-      return {values, s};
+      return {std::move(values), s};
     }
     std::vector<double> v;
     double s = 1.;
