@@ -3,7 +3,8 @@
 //   feature_lines INPUT [-o OUT.polylines.txt] [--measure normals|mean|gaussian|contour|contour-band|view|lightness|scalar:NAME]
 //                 [--camera X,Y,Z] [--alpha A] [--beta B] [--gamma G] [--epsilon E] [--time-step T]
 //                 [--iterations N] [--roi R] [--saliency S] [--refinement F] [--canyon-out MESH.ply]
-//                 [--svg OUT.svg] [--svg-style shaded|outline|none] [--up X,Y,Z] [--loop N] [--quiet]
+//                 [--svg OUT.svg] [--svg-style shaded|outline|none] [--up X,Y,Z] [--loop N]
+//                 [--contrast K] [--sharp-edge-angle DEG] [--quiet]
 //
 // Reads any mesh CGAL::IO::read_polygon_mesh reads (OFF, OBJ, PLY, STL, ...), triangulates polygon
 // faces, detects the feature lines and writes them in CGAL's polylines format; --svg also draws the
@@ -44,8 +45,11 @@ const char* usage =
     "usage: feature_lines INPUT [-o OUT.polylines.txt] [--measure normals|mean|gaussian|contour|contour-band|view|lightness|scalar:NAME]\n"
     "                     [--camera X,Y,Z] [--alpha A] [--beta B] [--gamma G] [--epsilon E] [--time-step T]\n"
     "                     [--iterations N] [--roi R] [--saliency S] [--refinement F] [--canyon-out MESH.ply]\n"
-    "                     [--svg OUT.svg] [--svg-style shaded|outline|none] [--up X,Y,Z] [--loop N] [--quiet]\n"
+    "                     [--svg OUT.svg] [--svg-style shaded|outline|none] [--up X,Y,Z] [--loop N]\n"
+    "                     [--contrast K] [--sharp-edge-angle DEG] [--quiet]\n"
     "  --measure: u0 (default normals); --refinement: internal subdivision to a mean edge of F x bbox diagonal (0: off)\n"
+    "  --contrast, --sharp-edge-angle: the contrast filter on noisy meshes and the lines on input edges of clean coarse\n"
+    "    meshes (defaults 1 and 30 with the normals measure, 0 otherwise; 0: off)\n"
     "  --svg: line drawing of the visible lines for --camera (default: an oblique view of the bounding box)\n"
     "  --loop: N steps of Loop subdivision of the input first (4^N times the faces)\n";
 
@@ -83,7 +87,8 @@ Options parse(int argc, char** argv)
   const std::map<std::string, std::string> numeric = {
       {"--alpha", "alpha"}, {"--beta", "beta"}, {"--gamma", "gamma"}, {"--epsilon", "epsilon"},
       {"--time-step", "time_step"}, {"--iterations", "iterations"}, {"--roi", "roi"}, {"--saliency", "saliency"},
-      {"--refinement", "refinement"}, {"--loop", "loop"}};
+      {"--refinement", "refinement"}, {"--loop", "loop"}, {"--contrast", "contrast"},
+      {"--sharp-edge-angle", "sharp_edge_angle"}};
   const std::map<std::string, FL::IO::Svg_mesh_style> styles = {
       {"shaded", FL::IO::Svg_mesh_style::SHADED}, {"outline", FL::IO::Svg_mesh_style::OUTLINE}, {"none", FL::IO::Svg_mesh_style::NONE}};
   for(int i = 1; i < argc; ++i) {
@@ -264,6 +269,7 @@ int main(int argc, char** argv)
     const FL::internal::Canyon_parameters defaults;
     const FL::internal::Valley_options valley_defaults;
     const bool quiet = o.quiet;
+    const bool normals = o.measure == "normals"; // the measure whose defaults of the two filters are not 0
     auto np = FL::parameters::alpha(number("alpha", defaults.alpha))
                   .beta(number("beta", defaults.beta))
                   .gamma(number("gamma", defaults.gamma))
@@ -273,6 +279,8 @@ int main(int argc, char** argv)
                   .roi_threshold(number("roi", valley_defaults.roi_threshold))
                   .saliency_threshold(number("saliency", valley_defaults.saliency_threshold))
                   .refinement(number("refinement", 0.01))
+                  .contrast_threshold(number("contrast", normals ? FL::internal::default_contrast_threshold : 0.))
+                  .sharp_edge_angle(number("sharp_edge_angle", normals ? FL::internal::default_sharp_edge_angle : 0.))
                   .camera_position(camera)
                   .vertex_canyon_map(z)
                   .verbose(!quiet)

@@ -3,13 +3,16 @@
 #include <CGAL/Feature_lines/detect_feature_lines.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/compute_normal.h>
 #include <CGAL/Polyhedron_3.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
+#include <map>
 #include <fstream>
 #include <set>
 
@@ -85,6 +88,44 @@ TEST(Detect, CappedCylinderCleanAndNoisy)
     EXPECT_GE(s.precision, 0.95) << "noise " << noise;
     EXPECT_GE(s.recall, 0.95) << "noise " << noise;
   }
+}
+
+// A clean coarse mesh (refined internally) has its lines on its own sharp edges: every point is an
+// input vertex and every segment an input edge of dihedral angle >= 30°; noisy, or with
+// sharp_edge_angle(0), the lines are traced on the refined mesh.
+TEST(Detect, CleanCoarseMeshGivesLinesOnItsSharpEdges)
+{
+  const auto cube = cad_meshes::irregular_cube(6);
+  const Mesh m = test_meshes::to_mesh<Mesh>(cube.soup);
+  std::map<K::Point_3, Mesh::Vertex_index> vertex_at;
+  for(auto v : m.vertices()) vertex_at[m.point(v)] = v;
+  auto dihedral_degrees = [&](Mesh::Vertex_index a, Mesh::Vertex_index b) {
+    const auto h = m.halfedge(a, b);
+    if(h == Mesh::null_halfedge() || m.is_border(m.edge(h))) return -1.;
+    const K::Vector_3 n0 = CGAL::Polygon_mesh_processing::compute_face_normal(m.face(h), m);
+    const K::Vector_3 n1 = CGAL::Polygon_mesh_processing::compute_face_normal(m.face(m.opposite(h)), m);
+    return std::acos(std::clamp(n0 * n1, -1., 1.)) * 180. / CGAL_PI;
+  };
+  auto on_sharp_edges = [&](const Lines& lines) {
+    for(const auto& l : lines)
+      for(std::size_t k = 0; k < l.size(); ++k) {
+        const auto a = vertex_at.find(l[k]);
+        if(a == vertex_at.end()) return false;
+        if(k > 0 && dihedral_degrees(vertex_at.at(l[k - 1]), a->second) < 30.) return false;
+      }
+    return !lines.empty();
+  };
+  const Lines lines = detect(m);
+  EXPECT_TRUE(on_sharp_edges(lines));
+  const quality::Scores s = cad_scores(cube, 0.);
+  EXPECT_EQ(s.precision, 1.);
+  EXPECT_GE(s.recall, 0.95);
+  EXPECT_FALSE(on_sharp_edges(detect(m, FL::parameters::sharp_edge_angle(0.))));
+  Mesh noisy = m;
+  quality::add_gaussian_noise(noisy, 0.1, 3);
+  vertex_at.clear();
+  for(auto v : noisy.vertices()) vertex_at[noisy.point(v)] = v;
+  EXPECT_FALSE(on_sharp_edges(detect(noisy)));
 }
 
 TEST(Detect, FandiskF1WithDefaults)
@@ -265,6 +306,8 @@ TEST(Detect, EmptyQuadAndBadParameters)
   EXPECT_THROW(detect(m, FL::parameters::beta(-1.)), std::invalid_argument);
   EXPECT_THROW(detect(m, FL::parameters::roi_threshold(std::nan(""))), std::invalid_argument);
   EXPECT_THROW(detect(m, FL::parameters::refinement(-0.5)), std::invalid_argument);
+  EXPECT_THROW(detect(m, FL::parameters::sharp_edge_angle(-1.)), std::invalid_argument);
+  EXPECT_THROW(detect(m, FL::parameters::sharp_edge_angle(200.)), std::invalid_argument);
   EXPECT_THROW(detect(m, FL::parameters::measure(FL::Measure::CONTOUR)), std::invalid_argument); // no camera
   EXPECT_THROW(detect(m, FL::parameters::measure(FL::Measure::LIGHTNESS)), std::invalid_argument); // no colours
 }

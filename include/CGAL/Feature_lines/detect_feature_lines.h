@@ -12,6 +12,7 @@
 #include <CGAL/Feature_lines/named_parameters.h>
 #include <CGAL/Feature_lines/valley_lines.h>
 #include <CGAL/Feature_lines/internal/pipeline_measure.h>
+#include <CGAL/Feature_lines/internal/input_edge_lines.h>
 #include <CGAL/Feature_lines/internal/refinement.h>
 
 #include <CGAL/boost/graph/named_params_helper.h>
@@ -19,6 +20,7 @@
 #include <chrono>
 #include <cmath>
 #include <optional>
+#include <type_traits>
 #include <iostream>
 #include <vector>
 
@@ -63,6 +65,12 @@ namespace Feature_lines {
  *     250,000 faces; on a refined mesh β is multiplied by 4 and u0 by 1/2. Lines are reported on the input surface and
  *     the output maps hold the values at the input vertices. 0 disables it.}
  *     \cgalParamType{double >= 0} \cgalParamDefault{0.01} \cgalParamNEnd
+ *   \cgalParamNBegin{sharp_edge_angle} \cgalParamDescription{on a clean coarse mesh (refined, and the median dihedral angle of
+ *     its edges below 8°) the creases are input edges, which lines traced on the refined mesh only run beside: there the
+ *     lines are the chains of input edges with a dihedral angle of at least this many degrees that lie in the canyon
+ *     (mean z over the refined vertices inside the edge below 0.5), pruned, filtered by T(C) and split at corners as
+ *     valley lines are. 0 traces valley lines there too.}
+ *     \cgalParamType{double in [0, 180]} \cgalParamDefault{30 with `Measure::NORMALS`, 0 otherwise} \cgalParamNEnd
  *   \cgalParamNBegin{contrast_threshold} \cgalParamDescription{as in `extract_valley_lines()`; the noise floor is that of
  *     the input mesh} \cgalParamDefault{1 with `Measure::NORMALS` (on noisy coarse CAD meshes it drops lines along noisy
  *     edges; on the quality benchmark it leaves the clean rows as they are), 0 otherwise} \cgalParamNEnd
@@ -112,10 +120,18 @@ PolylineOutputIterator detect_feature_lines(const TriangleMesh& tm, PolylineOutp
     throw std::invalid_argument("CGAL::Feature_lines::detect_feature_lines: refinement must be >= 0 (0 disables it)");
   const auto input = internal::geometry_from_parameters(tm, np, unit);
   if(input.number_of_faces() == 0) return out;
-  if(valley.contrast_threshold > 0) valley.noise_floor = internal::median_dihedral_angle(input); // of the input, not the refined mesh
   const int levels = internal::refinement_levels(input, relative_edge, internal::max_refined_faces);
   const std::optional<internal::Refinement> refined =
       levels > 0 ? internal::refine(input, levels) : std::optional<internal::Refinement>();
+  // The noise floor of the contrast filter and of the choice of lines on input edges: of the input, not the refined mesh.
+  const double sharp_edge_angle = choose_parameter(get_parameter(np, internal_np::sharp_edge_angle),
+                                                   normals ? internal::default_sharp_edge_angle : 0.);
+  if(!(sharp_edge_angle >= 0 && sharp_edge_angle <= 180))
+    throw std::invalid_argument("CGAL::Feature_lines::detect_feature_lines: sharp_edge_angle must be in [0, 180] degrees (0 disables it)");
+  const bool needs_floor = valley.contrast_threshold > 0 || (refined && sharp_edge_angle > 0);
+  const double noise_floor = needs_floor ? internal::median_dihedral_angle(input) : 0.;
+  if(valley.contrast_threshold > 0) valley.noise_floor = noise_floor;
+  const bool on_input_edges = refined && sharp_edge_angle > 0 && noise_floor < internal::clean_noise_floor_degrees * CGAL_PI / 180.;
 
   typedef typename internal::Get_system_solver<NP, internal_np::smoothing_solver_t, Default_smoothing_solver>::type US;
   typedef typename internal::Get_system_solver<NP, internal_np::canyon_solver_t, Default_canyon_solver>::type ZS;
@@ -148,7 +164,11 @@ PolylineOutputIterator detect_feature_lines(const TriangleMesh& tm, PolylineOutp
       z.assign(at.canyon().data(), at.canyon().data() + at.canyon().size());
     }
     const auto t3 = Clock::now();
-    auto polylines = internal::extract_valley_polylines(g, z, valley);
+    auto polylines = [&] {
+      if constexpr(std::is_same_v<std::decay_t<decltype(g)>, internal::Discrete_geometry<internal::Refined_mesh> >)
+        if(on_input_edges) return internal::input_edge_lines(input, g, *refined, z, valley, sharp_edge_angle * CGAL_PI / 180.);
+      return internal::extract_valley_polylines(g, z, valley);
+    }();
     t_lines = seconds(t3);
     return polylines;
   };
@@ -176,7 +196,7 @@ PolylineOutputIterator detect_feature_lines(const TriangleMesh& tm, PolylineOutp
   if(verbose)
     std::cerr << "detect_feature_lines: " << input.number_of_vertices() << " vertices (" << vertices << " after "
               << (refined ? levels : 0) << " refinements), " << iterations
-              << " iterations, " << lines.size() << " lines, total length " << total_length << "; seconds: geometry "
+              << " iterations, " << lines.size() << (on_input_edges ? " lines on input edges" : " lines") << ", total length " << total_length << "; seconds: geometry "
               << t_geometry << ", measure " << t_measure << ", canyon " << t_canyon << ", lines " << t_lines << "\n";
   return out;
 }

@@ -36,7 +36,8 @@
   M(smoothing_solver_t, smoothing_solver)                                     \
   M(canyon_solver_t, canyon_solver)                                           \
   M(measure_scale_t, measure_scale)                                           \
-  M(refinement_t, refinement)
+  M(refinement_t, refinement)                                                 \
+  M(sharp_edge_angle_t, sharp_edge_angle)
 
 namespace CGAL {
 namespace Feature_lines {

@@ -865,6 +865,28 @@ double line_contrast(const Geometry& g, const Valley_graph& vg, const std::vecto
 
 // ---- the whole of §4 -------------------------------------------------------------------
 
+// The chains of vg with T(C) >= `saliency_threshold` that `keep` accepts, re-chained (a junction left
+// with two lines becomes an inner point) and split at corners; `h`: the mean edge length of T(C).
+template <class Keep>
+std::vector<std::vector<Vec3> > filtered_polylines(const Valley_graph& vg, double saliency_threshold, double h,
+                                                   const Keep& keep, std::vector<double>* saliency_out = nullptr)
+{
+  Valley_graph kept = vg;
+  for(auto& a : kept.adjacency) a.clear();
+  for(const auto& c : chain_polylines(vg))
+    if(saliency(vg, c, h) >= saliency_threshold && keep(c))
+      for(std::size_t k = 0; k + 1 < c.size(); ++k) kept.add_segment(c[k], c[k + 1]);
+  std::vector<std::vector<Vec3> > lines;
+  for(const auto& chain : chain_polylines(kept))
+    for(const auto& c : split_at_corners(kept, chain, h)) {
+      std::vector<Vec3> line;
+      for(std::size_t n : c) line.push_back(kept.nodes[n].point);
+      lines.push_back(line);
+      if(saliency_out) saliency_out->push_back(saliency(kept, c, h));
+    }
+  return lines;
+}
+
 inline void check_canyon_values(const std::vector<double>& z, std::size_t n, const char* function)
 {
   if(z.size() != n)
@@ -885,10 +907,9 @@ std::vector<std::vector<Vec3> > extract_valley_polylines(const Discrete_geometry
 {
   check_valley_options(o, "extract_valley_lines");
   check_canyon_values(z, g.number_of_vertices(), "extract_valley_lines");
-  std::vector<std::vector<Vec3> > lines;
   const double h = g.mean_edge_length;         // input units
   const double h_fit = g.mean_edge_length * g.scale; // the same length in g.point() units
-  if(g.faces.empty() || !(h > 0)) return lines;
+  if(g.faces.empty() || !(h > 0)) return {};
 
   Valley_roi t = valley_roi(g, z, o.roi_threshold);
   t.frames.resize(t.vertices.size());
@@ -908,9 +929,6 @@ std::vector<std::vector<Vec3> > extract_valley_polylines(const Discrete_geometry
   prune_spurs(vg, o.spur_length, h);
   contract_short_links(vg, o.spur_length, h);
 
-  // T(C) filter, then re-chain: a junction left with two lines becomes an inner point.
-  Valley_graph kept = vg;
-  for(auto& a : kept.adjacency) a.clear();
   // Contrast filter: the threshold is k × the noise floor, at most 45° (a crease of 45° or more is
   // kept whatever the noise), and none below a floor of 10° (a clean mesh: its weak lines are real).
   double min_contrast = 0.;
@@ -921,18 +939,9 @@ std::vector<std::vector<Vec3> > extract_valley_polylines(const Discrete_geometry
   Disc_walk walk;
   if(min_contrast > 0) walk.stamp.assign(g.number_of_vertices(), 0);
   const double contrast_radius = 4. * h_fit; // in mean edge lengths of g
-  for(const auto& c : chain_polylines(vg))
-    if(saliency(vg, c, h) >= o.saliency_threshold &&
-       (min_contrast <= 0 || line_contrast(g, vg, c, contrast_radius, walk) >= min_contrast))
-      for(std::size_t k = 0; k + 1 < c.size(); ++k) kept.add_segment(c[k], c[k + 1]);
-  for(const auto& chain : chain_polylines(kept))
-    for(const auto& c : split_at_corners(kept, chain, h)) {
-      std::vector<Vec3> line;
-      for(std::size_t n : c) line.push_back(kept.nodes[n].point);
-      lines.push_back(line);
-      if(saliency_out) saliency_out->push_back(saliency(kept, c, h));
-    }
-  return lines;
+  return filtered_polylines(vg, o.saliency_threshold, h, [&](const std::vector<std::size_t>& c) {
+    return min_contrast <= 0 || line_contrast(g, vg, c, contrast_radius, walk) >= min_contrast;
+  }, saliency_out);
 }
 
 } // namespace internal

@@ -1,0 +1,87 @@
+// Copyright (c) 2026 CGAL Feature Lines contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Feature lines of a refined coarse mesh as chains of the input's edges: an input edge is a feature
+// where z, sampled at the refined vertices on it, stays low.
+
+#ifndef CGAL_FEATURE_LINES_INTERNAL_INPUT_EDGE_LINES_H
+#define CGAL_FEATURE_LINES_INTERNAL_INPUT_EDGE_LINES_H
+
+#include <CGAL/Feature_lines/internal/refinement.h>
+#include <CGAL/Feature_lines/internal/valley_extraction.h>
+
+#include <map>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Feature_lines {
+namespace internal {
+
+// For each refined vertex, the input edge (u < v) it lies inside of, (u, u) for an input vertex u, or
+// (-1, -1) inside an input face.
+inline std::vector<std::pair<long, long> > input_edge_support(const Refinement& r)
+{
+  const long none = -1;
+  std::vector<std::pair<long, long> > s(r.input_vertices + r.parents.size(), {none, none});
+  for(std::size_t i = 0; i < r.input_vertices; ++i) s[i] = {long(i), long(i)};
+  auto is_vertex = [](const std::pair<long, long>& a) { return a.first >= 0 && a.first == a.second; };
+  for(std::size_t k = 0; k < r.parents.size(); ++k) {
+    const auto a = s[r.parents[k].first], b = s[r.parents[k].second];
+    std::pair<long, long> m = {none, none};
+    if(is_vertex(a) && is_vertex(b)) m = {std::min(a.first, b.first), std::max(a.first, b.first)};
+    else if(is_vertex(a) && b.first >= 0 && (a.first == b.first || a.first == b.second)) m = b;
+    else if(is_vertex(b) && a.first >= 0 && (b.first == a.first || b.first == a.second)) m = a;
+    else if(a.first >= 0 && a == b) m = a;
+    s[r.input_vertices + k] = m;
+  }
+  return s;
+}
+
+/// On a clean coarse mesh the creases are input edges, which the lines on the refined mesh only run
+/// beside: there, the lines are the chains of input edges of dihedral angle at least `min_angle`
+/// (radians) that lie in the canyon of z (its mean over the refined vertices inside the edge below
+/// `edge_canyon_z`), then pruned, filtered by T(C) and split at corners as valley lines are. `z` is on
+/// `fine`, the geometry of `r.mesh`.
+constexpr double clean_noise_floor_degrees = 8.; // median dihedral angle below which a mesh counts as clean
+constexpr double default_sharp_edge_angle = 30.; // degrees
+constexpr double edge_canyon_z = 0.5;
+
+template <class InputGeometry, class Geometry>
+std::vector<std::vector<Vec3> > input_edge_lines(const InputGeometry& input, const Geometry& fine, const Refinement& r,
+                                                 const std::vector<double>& z, const Valley_options& o, double min_angle)
+{
+  const std::vector<std::pair<long, long> > support = input_edge_support(r);
+  std::map<std::pair<long, long>, std::pair<double, int> > edge_z; // sum and number of the z inside each edge
+  std::vector<double> vertex_z(r.input_vertices, 1.);
+  std::size_t k = 0;
+  for(auto v : vertices(r.mesh)) {
+    const double zk = z[fine.index(v)];
+    const auto& s = support[k++];
+    if(s.first < 0) continue;
+    if(s.first == s.second) vertex_z[std::size_t(s.first)] = zk;
+    else {
+      auto& e = edge_z[s];
+      e.first += zk;
+      ++e.second;
+    }
+  }
+  Valley_graph vg;
+  auto node = [&](long i) {
+    const std::size_t u = std::size_t(i);
+    return vg.node({0, u, u}, {input.input_points[u], vertex_z[u], {u, u, u}, 1, Vec3::Zero()});
+  };
+  for(const auto& e : edge_z)
+    if(e.second.first / e.second.second < edge_canyon_z &&
+       edge_dihedral_angle(input, std::size_t(e.first.first), std::size_t(e.first.second)) >= min_angle)
+      vg.add_segment(node(e.first.first), node(e.first.second));
+  const double h = fine.mean_edge_length;
+  prune_spurs(vg, o.spur_length, h);
+  return filtered_polylines(vg, o.saliency_threshold, h, [](const std::vector<std::size_t>&) { return true; });
+}
+
+} // namespace internal
+} // namespace Feature_lines
+} // namespace CGAL
+
+#endif
