@@ -329,12 +329,18 @@ TEST(Tool, RoundTripsItsOutputAndFailsCleanly)
   const Lines direct = detect(reloaded);
   ASSERT_EQ(read.size(), direct.size());
   for(std::size_t i = 0; i < read.size(); ++i) EXPECT_EQ(read[i], direct[i]);
+  // The two filters' options reach the pipeline (the clean coarse cube: lines traced on the refined mesh).
+  ASSERT_EQ(std::system((tool + " " + dir + "fl_cube.off -o " + out + " --sharp-edge-angle 0 --contrast 0 --quiet").c_str()), 0);
+  ASSERT_TRUE(FL::IO::read_polylines(out, read));
+  EXPECT_EQ(read, detect(reloaded, FL::parameters::sharp_edge_angle(0.).contrast_threshold(0.)));
+  EXPECT_NE(read, direct);
   // Bad inputs: non-zero exit status and no output file.
   const std::string bad_out = dir + "fl_bad.polylines.txt";
   std::remove(bad_out.c_str());
   EXPECT_NE(std::system((tool + " " + dir + "does_not_exist.off -o " + bad_out + " --quiet 2>/dev/null").c_str()), 0);
   EXPECT_NE(std::system((tool + " " + dir + "fl_cube.off --beta nope -o " + bad_out + " 2>/dev/null").c_str()), 0);
   EXPECT_NE(std::system((tool + " " + dir + "fl_cube.off --alpha -1 -o " + bad_out + " --quiet 2>/dev/null").c_str()), 0);
+  EXPECT_NE(std::system((tool + " " + dir + "fl_cube.off --sharp-edge-angle 200 -o " + bad_out + " --quiet 2>/dev/null").c_str()), 0);
   EXPECT_NE(std::system((tool + " " + dir + "fl_cube.off --measure contourz -o " + bad_out + " 2>/dev/null").c_str()), 0);
   for(const std::string measure : {"contour", "contour-band"}) {
     const std::string view_out = dir + "fl_cube_" + measure + ".polylines.txt";

@@ -10,6 +10,7 @@
 #include <CGAL/Feature_lines/internal/refinement.h>
 #include <CGAL/Feature_lines/internal/valley_extraction.h>
 
+#include <algorithm>
 #include <map>
 #include <utility>
 #include <vector>
