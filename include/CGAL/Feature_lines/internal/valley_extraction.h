@@ -823,7 +823,12 @@ double median_dihedral_angle(const Geometry& g)
 // vertex i on either side of the plane through i normal to the tangent `across` (vertices closer
 // than r/8 to it are left out); 0 if a side is empty. Averaging over a disc, not one edge, keeps
 // the slivers of CAD meshes, whose normals noise flips, from counting.
-struct Disc_walk { std::vector<std::size_t> stamp, front, ring; std::size_t tag = 0; };
+struct Disc_walk
+{
+  std::vector<std::size_t> stamp, front, ring;
+  std::size_t tag = 0;
+  std::vector<Vec3> normal; // the vertex normals, computed once: the discs overlap
+};
 
 template <class Geometry>
 double normal_jump(const Geometry& g, std::size_t i, const Vec3& across, double r, Disc_walk& w)
@@ -834,7 +839,7 @@ double normal_jump(const Geometry& g, std::size_t i, const Vec3& across, double 
   for(std::size_t k = 0; k < w.front.size(); ++k) {
     const std::size_t v = w.front[k];
     const double s = (g.point(v) - g.point(i)).dot(across);
-    if(std::abs(s) > r / 8) side[s > 0] += g.ring_area[v] * g.vertex_normal(v);
+    if(std::abs(s) > r / 8) side[s > 0] += g.ring_area[v] * w.normal[v];
     one_ring(g, v, w.ring);
     for(std::size_t j : w.ring)
       if(w.stamp[j] != w.tag && (g.point(j) - g.point(i)).squaredNorm() <= r * r) { w.stamp[j] = w.tag; w.front.push_back(j); }
@@ -854,7 +859,7 @@ double line_contrast(const Geometry& g, const Valley_graph& vg, const std::vecto
     if(a.support_size != 1) continue;
     const std::size_t i = a.support[0];
     const Vec3 tangent = vg.nodes[c[(std::min)(k + 1, c.size() - 1)]].point - vg.nodes[c[k > 0 ? k - 1 : 0]].point;
-    const Vec3 across = g.vertex_normal(i).cross(tangent);
+    const Vec3 across = w.normal[i].cross(tangent);
     if(across.squaredNorm() > 0.) jumps.push_back(normal_jump(g, i, across.normalized(), r, w));
   }
   if(jumps.empty()) return std::numeric_limits<double>::infinity();
@@ -937,7 +942,10 @@ std::vector<std::vector<Vec3> > extract_valley_polylines(const Discrete_geometry
     if(floor >= 10. * CGAL_PI / 180.) min_contrast = (std::min)(45. * CGAL_PI / 180., o.contrast_threshold * floor);
   }
   Disc_walk walk;
-  if(min_contrast > 0) walk.stamp.assign(g.number_of_vertices(), 0);
+  if(min_contrast > 0) {
+    walk.stamp.assign(g.number_of_vertices(), 0);
+    walk.normal = g.vertex_normals();
+  }
   const double contrast_radius = 4. * h_fit; // in mean edge lengths of g
   return filtered_polylines(vg, o.saliency_threshold, h, [&](const std::vector<std::size_t>& c) {
     return min_contrast <= 0 || line_contrast(g, vg, c, contrast_radius, walk) >= min_contrast;
