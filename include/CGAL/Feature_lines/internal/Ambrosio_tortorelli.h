@@ -110,7 +110,7 @@ public:
     solve_u();
     solve_z();
     ++iterations_;
-    return (z_ - z_prev_.col(0)).cwiseAbs().maxCoeff();
+    return max_abs_difference(z_, z_prev_.col(0));
   }
 
   const Eigen::MatrixXd& smoothed() const { return u_; }

@@ -36,6 +36,27 @@ inline const int* sorted_lower_bound(const int* begin, const int* end, int j)
   return begin + below;
 }
 
+/// True if every entry of `x` is finite; in parallel blocks (a sequential pass over u would cost 3% of
+/// an iteration at 600K vertices).
+inline bool all_finite(const Eigen::Ref<const Eigen::MatrixXd>& x)
+{
+  std::vector<char> finite(std::size_t(number_of_blocks(x.rows())), 1);
+  for_each_block(x.rows(), [&](std::ptrdiff_t block, std::ptrdiff_t begin, std::ptrdiff_t end) {
+    finite[std::size_t(block)] = x.middleRows(begin, end - begin).allFinite();
+  });
+  return std::find(finite.begin(), finite.end(), 0) == finite.end();
+}
+
+/// The largest |x_i - y_i| (0 if empty), in parallel blocks; the same with any number of threads.
+inline double max_abs_difference(const Eigen::Ref<const Eigen::VectorXd>& x, const Eigen::Ref<const Eigen::VectorXd>& y)
+{
+  std::vector<double> largest(std::size_t(number_of_blocks(x.size())), 0.);
+  for_each_block(x.size(), [&](std::ptrdiff_t block, std::ptrdiff_t begin, std::ptrdiff_t end) {
+    largest[std::size_t(block)] = (x.segment(begin, end - begin) - y.segment(begin, end - begin)).cwiseAbs().maxCoeff();
+  });
+  return largest.empty() ? 0. : *std::max_element(largest.begin(), largest.end());
+}
+
 /// A square matrix in compressed sparse rows, with the inverse of its diagonal. Either a copy of a
 /// column-major Eigen matrix whose pattern is analysed once (`assign()`), or a view on rows stored
 /// elsewhere (`refer()`: the package's systems keep their values by rows in the stiffness pattern).
@@ -254,7 +275,7 @@ public:
         p(i, c) = A.inverse_diagonal(i) * r(i, c) + beta[std::size_t(c)] * p(i, c);
       }, active);
     }
-    return !any(active) && x.allFinite();
+    return !any(active) && all_finite(x);
   }
 
   /// The same contract for a general (non-symmetric) matrix, with BiCGSTAB.
@@ -267,10 +288,10 @@ public:
     // Right-preconditioned by D: the vectors D^-1 p and D^-1 s are formed inside the passes that read
     // them, not stored (2 fewer vectors, the same bits).
     Eigen::Map<Eigen::MatrixXd> r = work(0), r_hat = work(1), p = work(2), v = work(3), t = work(4);
-    run_product(A, x, 3, [&](Eigen::Index i, Eigen::Index c, double ax, double* s) { // r = r_hat = b - A x, p = v = 0
+    // r = r_hat = p = b - A x: the first iteration's p = r + β(p - ωv) with p = v = 0, without that pass
+    run_product(A, x, 3, [&](Eigen::Index i, Eigen::Index c, double ax, double* s) {
       const double bi = b(i, c); // read once: b may be an expression
-      r(i, c) = r_hat(i, c) = bi - ax;
-      p(i, c) = v(i, c) = 0.;
+      r(i, c) = r_hat(i, c) = p(i, c) = bi - ax;
       s[0] += r(i, c) * r(i, c);
       s[1] += bi * bi;
     });
@@ -286,9 +307,10 @@ public:
           if(!(std::abs(rho[c]) > 0) || !(omega[c] != 0)) return false; // breakdown: the caller factorizes
           beta[c] = (rho[c] / rho_old[c]) * (alpha[c] / omega[c]);
         }
-      run(n, k, 0, [&](Eigen::Index i, Eigen::Index c, double*) { // p = r + β(p - ωv)
-        p(i, c) = r(i, c) + beta[std::size_t(c)] * (p(i, c) - omega[std::size_t(c)] * v(i, c));
-      }, active);
+      if(it > 0)
+        run(n, k, 0, [&](Eigen::Index i, Eigen::Index c, double*) { // p = r + β(p - ωv)
+          p(i, c) = r(i, c) + beta[std::size_t(c)] * (p(i, c) - omega[std::size_t(c)] * v(i, c));
+        }, active);
       run_product(A, p, 1, [&](Eigen::Index i, Eigen::Index c, double ay, double* s) { // v = A D^-1 p, (r_hat, v)
         v(i, c) = ay;
         s[0] += r_hat(i, c) * v(i, c);
@@ -325,7 +347,7 @@ public:
           active[c] = still[c];
         }
     }
-    return !any(active) && x.allFinite();
+    return !any(active) && all_finite(x);
   }
 
   /// Krylov iterations done so far, all calls together (for the benchmarks).

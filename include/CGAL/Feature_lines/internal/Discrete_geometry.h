@@ -368,7 +368,8 @@ private:
     for(const auto& t : in_mesh_order) faces[next[first_vertex(t)]++] = t;
   }
 
-  // The positions in `points` sorted along a Hilbert curve (CGAL's median policy: deterministic).
+  // The positions in `points` sorted along a Hilbert curve (CGAL's median policy: deterministic; its
+  // parallel version splits the same way, hence the same order, in half the time on 2 cores).
   static std::vector<std::size_t> hilbert_order(const std::vector<Vec3>& points)
   {
     typedef CGAL::Simple_cartesian<double> Sort_kernel;
@@ -378,7 +379,7 @@ private:
     std::vector<std::size_t> order(points.size());
     for(std::size_t i = 0; i < order.size(); ++i) order[i] = i;
     typedef CGAL::Spatial_sort_traits_adapter_3<Sort_kernel, typename CGAL::Pointer_property_map<Sort_kernel::Point_3>::type> Traits;
-    CGAL::hilbert_sort(order.begin(), order.end(), Traits(CGAL::make_property_map(p)));
+    CGAL::hilbert_sort<CGAL::Parallel_if_available_tag>(order.begin(), order.end(), Traits(CGAL::make_property_map(p)));
     return order;
   }
 

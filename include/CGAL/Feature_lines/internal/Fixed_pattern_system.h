@@ -121,7 +121,7 @@ public:
     }
     if constexpr(Has_solve_columns<Solver>::value) {
       if(!solver_.solve_columns(b, x)) fail("solve");
-      if(!x.allFinite()) fail("solve (non-finite solution)");
+      if(!all_finite(x)) fail("solve (non-finite solution)");
       return;
     }
     for(Eigen::Index c = 0; c < b.cols(); ++c) {

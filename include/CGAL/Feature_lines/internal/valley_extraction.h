@@ -790,33 +790,48 @@ inline std::vector<std::vector<std::size_t> > split_at_corners(const Valley_grap
 
 // ---- contrast: normal jump across a line against the noise floor of the mesh ----------
 
-// Unsigned dihedral angle of mesh edge (i, j) in radians (0: flat); 0 on a border or non-manifold edge.
+// Cosine of the dihedral angle of mesh edge (i, j), in [-1, 1] (1: flat); 1 on a border or non-manifold edge.
 template <class Geometry>
-double edge_dihedral_angle(const Geometry& g, std::size_t i, std::size_t j)
+double edge_dihedral_cosine(const Geometry& g, std::size_t i, std::size_t j)
 {
   Vec3 n[2];
   int k = 0;
   for(std::size_t f : g.vertex_faces[i]) {
     const auto& c = g.faces[f];
     if(c[0] != j && c[1] != j && c[2] != j) continue;
-    if(k == 2) return 0.;
+    if(k == 2) return 1.;
     n[k++] = g.face_normal(f);
   }
-  return k == 2 ? std::acos((std::max)(-1., (std::min)(1., n[0].dot(n[1])))) : 0.;
+  return k == 2 ? (std::max)(-1., (std::min)(1., n[0].dot(n[1]))) : 1.;
+}
+
+// Unsigned dihedral angle of mesh edge (i, j) in radians (0: flat); 0 on a border or non-manifold edge.
+template <class Geometry>
+double edge_dihedral_angle(const Geometry& g, std::size_t i, std::size_t j)
+{
+  return std::acos(edge_dihedral_cosine(g, i, j));
 }
 
 // The noise floor: the median dihedral angle over the edges of g (about 0 on a clean CAD mesh, whose
-// flat parts dominate; tens of degrees under vertex noise).
+// flat parts dominate; tens of degrees under vertex noise). The arc cosine decreases, so the median
+// angle is that of the median cosine: one arc cosine, not one per edge. The cosines are computed in
+// parallel, each edge from the face where it runs from its lower to its higher index.
 template <class Geometry>
 double median_dihedral_angle(const Geometry& g)
 {
-  std::vector<double> a;
-  for(std::size_t f = 0; f < g.faces.size(); ++f)
-    for(int c = 0; c < 3; ++c)
-      if(g.faces[f][c] < g.faces[f][(c + 1) % 3]) a.push_back(edge_dihedral_angle(g, g.faces[f][c], g.faces[f][(c + 1) % 3]));
-  if(a.empty()) return 0.;
-  std::nth_element(a.begin(), a.begin() + std::ptrdiff_t(a.size() / 2), a.end());
-  return a[a.size() / 2];
+  const std::size_t nf = g.faces.size();
+  std::vector<double> c(3 * nf);
+  parallel_for_each_index(std::ptrdiff_t(nf), [&](std::ptrdiff_t fi) {
+    const auto& t = g.faces[std::size_t(fi)];
+    for(int k = 0; k < 3; ++k)
+      c[3 * std::size_t(fi) + std::size_t(k)] = t[k] < t[(k + 1) % 3] ? edge_dihedral_cosine(g, t[k], t[(k + 1) % 3])
+                                                                       : std::numeric_limits<double>::quiet_NaN();
+  });
+  c.erase(std::remove_if(c.begin(), c.end(), [](double x) { return std::isnan(x); }), c.end());
+  if(c.empty()) return 0.;
+  const std::size_t m = c.size() - 1 - c.size() / 2; // the (size / 2)-th smallest angle's cosine, from below
+  std::nth_element(c.begin(), c.begin() + std::ptrdiff_t(m), c.end());
+  return std::acos(c[m]);
 }
 
 // Angle between the mean normals (weighted by vertex area) of the vertices within distance r of
