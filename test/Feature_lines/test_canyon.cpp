@@ -160,11 +160,42 @@ TEST(Canyon, AdaptiveSolverFallsBackToAFactorizationWhenKrylovStalls)
       m, u0, np.smoothing_solver(stalling).canyon_solver(precise));
   FL::Canyon_function_stepper<Mesh, Direct_solver, Direct_solver> direct(m, u0, np);
   for(int i = 0; i < 5; ++i) { adaptive.step(); direct.step(); }
-  EXPECT_TRUE(stalling.uses_factorization());
+  EXPECT_TRUE(stalling.uses_direct_solver()); // one iteration of the incompletely factorized BiCGSTAB is not enough either
   EXPECT_FALSE(stalling.is_symmetric()); // told by the PAPER u-system: SparseLU, not LDLT
   const double u_max = direct.solver().smoothed().cwiseAbs().maxCoeff();
   EXPECT_LT((adaptive.solver().smoothed() - direct.solver().smoothed()).cwiseAbs().maxCoeff(), 1e-8 * u_max);
   EXPECT_LT((adaptive.solver().canyon() - direct.solver().canyon()).cwiseAbs().maxCoeff(), 1e-6);
+}
+
+// A path graph's Laplacian, barely shifted: its condition number (~1e6) keeps Jacobi-preconditioned
+// Krylov methods far from 1e-10 within 200 iterations, while its LU factors have no fill-in, so that the
+// incomplete factorization is nearly exact.
+TEST(Canyon, AdaptiveSolverTakesTheIncompleteFactorizationWhereJacobiStalls)
+{
+  const int n = 20000;
+  Eigen::SparseMatrix<double> a(n, n);
+  std::vector<Eigen::Triplet<double> > t;
+  for(int i = 0; i < n; ++i) {
+    t.emplace_back(i, i, 2.00001);
+    if(i + 1 < n) { t.emplace_back(i, i + 1, -1.); t.emplace_back(i + 1, i, -1.); }
+  }
+  a.setFromTriplets(t.begin(), t.end());
+  for(bool symmetric : {true, false}) {
+    FL::Adaptive_sparse_solver solver;
+    solver.set_symmetric(symmetric);
+    solver.set_tolerance(1e-10);
+    const FL::Adaptive_sparse_solver::Matrix A(a);
+    const Eigen::MatrixXd b = Eigen::MatrixXd::Random(n, 2);
+    for(int solve = 0; solve < 2; ++solve) { // the second one starts with the incomplete factorization
+      Eigen::MatrixXd x = Eigen::MatrixXd::Zero(n, 2);
+      double d;
+      ASSERT_TRUE(solver.factor(A, d));
+      ASSERT_TRUE(solver.solve_columns(b, x));
+      for(int c = 0; c < 2; ++c) EXPECT_LE((b.col(c) - a * x.col(c)).norm(), 1e-10 * b.col(c).norm()) << symmetric;
+      EXPECT_TRUE(solver.uses_factorization());
+      EXPECT_FALSE(solver.uses_direct_solver()); // the incomplete factorization converged
+    }
+  }
 }
 
 // A sparse n x n matrix with the 1-ring-like pattern of a path graph plus random long links,

@@ -3,9 +3,10 @@
 //
 // The default solver of systems (3.10)/(3.11): a model of SparseLinearAlgebraWithFactorTraits_d
 // that tries a Jacobi-preconditioned Krylov method started from the previous iterate (a few
-// iterations on well-shaped meshes; internal/Block_krylov.h) and switches for good to a sparse
-// factorization, whose symbolic analysis is done once, when the Krylov method stalls (slivers make
-// the cotangent Laplacian ill-conditioned).
+// iterations on well-shaped meshes; internal/Block_krylov.h). When it stalls (slivers make the
+// cotangent Laplacian ill-conditioned), it switches for good to BiCGSTAB preconditioned by an
+// incomplete LU factorization, and if that stalls too, to a sparse factorization; the symbolic
+// analysis of either is done once.
 
 #ifndef CGAL_FEATURE_LINES_INTERNAL_ADAPTIVE_SOLVER_H
 #define CGAL_FEATURE_LINES_INTERNAL_ADAPTIVE_SOLVER_H
@@ -17,6 +18,7 @@
 
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseLU>
+#include <Eigen/IterativeLinearSolvers>
 
 #include <memory>
 
@@ -32,9 +34,11 @@ namespace Feature_lines {
  * of `tolerance()` (default \f$10^{-5}\f$); several right-hand sides share each pass over the
  * matrix (`solve_columns()`), and the loops run in parallel with TBB, with results that do not
  * depend on the number of threads. If that does not converge within `max_krylov_iterations()`
- * iterations, it switches for the rest of its life to `Eigen::SimplicialLDLT` (symmetric) or
- * `Eigen::SparseLU`, analysing the sparsity pattern once and refactorizing the values at each call
- * of `factor()`.
+ * iterations, it switches for the rest of its life to `Eigen::BiCGSTAB` preconditioned by
+ * `Eigen::IncompleteLUT` (fill factor 5; on the slivers of refined CAD meshes it converges in 1 to 4
+ * iterations where the diagonal needs hundreds), and if that fails too, to `Eigen::SimplicialLDLT`
+ * (symmetric) or `Eigen::SparseLU`. Either analyses the sparsity pattern once and refactorizes the
+ * values at each call of `factor()`; both run on one thread, with the same results.
  * Copies share their state, as copies of `CGAL::Eigen_solver_traits` do.
  */
 class Adaptive_sparse_solver
@@ -50,8 +54,10 @@ public:
   /// declares the systems to come symmetric (default) or not.
   void set_symmetric(bool symmetric) { state_->symmetric = symmetric; }
   bool is_symmetric() const { return state_->symmetric; }
-  /// true once the solver has switched to a factorization.
-  bool uses_factorization() const { return state_->direct; }
+  /// true once the solver has switched to a factorization (incomplete or complete).
+  bool uses_factorization() const { return state_->mode != JACOBI; }
+  /// true once the solver has switched to the complete factorization (the incomplete one stalled too).
+  bool uses_direct_solver() const { return state_->mode == DIRECT; }
   /// \cond SKIP_IN_MANUAL
   /// Makes `other` use this solver's Krylov work vectors; for two solvers that never solve at the same
   /// time (those of one `Canyon_function`).
@@ -70,7 +76,7 @@ public:
     D = 1;
     State& s = *state_;
     s.matrix = &A.eigen_object();
-    if(s.direct) return factorize();
+    if(s.mode != JACOBI) return factorize();
     s.csr.assign(*s.matrix);
     return true;
   }
@@ -83,7 +89,7 @@ public:
     State& s = *state_;
     s.csr.refer(n, row_start, column, value, diagonal);
     s.matrix = nullptr;
-    return s.direct ? factorize() : true;
+    return s.mode != JACOBI ? factorize() : true;
   }
   /// \endcond
 
@@ -104,11 +110,22 @@ public:
   bool solve_columns(const Eigen::MatrixBase<RightHandSides>& B, Eigen::MatrixXd& X)
   {
     State& s = *state_;
-    if(!s.direct) {
+    if(s.mode == JACOBI) {
       const bool ok = s.symmetric ? s.krylov.conjugate_gradient(s.csr, B, X, s.tolerance, s.max_iterations)
                                   : s.krylov.bicgstab(s.csr, B, X, s.tolerance, s.max_iterations);
       if(ok) return true;
-      s.direct = true; // stalled: factorize from now on
+      s.mode = ILU; // stalled: preconditioned by an incomplete factorization from now on
+      if(!factorize()) return false;
+    }
+    if(s.mode == ILU) {
+      bool ok = true;
+      for(Eigen::Index c = 0; c < B.cols() && ok; ++c) {
+        const Eigen::VectorXd b = B.col(c), guess = X.col(c);
+        X.col(c) = s.ilu.solveWithGuess(b, guess);
+        ok = s.ilu.info() == Eigen::Success && internal::all_finite(X.col(c));
+      }
+      if(ok) return true;
+      s.mode = DIRECT; // stalled again: factorize from now on
       if(!factorize()) return false;
     }
     for(Eigen::Index c = 0; c < B.cols(); ++c) {
@@ -132,6 +149,18 @@ private:
       s.copy = s.csr.column_major();
       s.matrix = &s.copy;
     }
+    if(s.mode == ILU) {
+      s.ilu.setTolerance(s.tolerance).setMaxIterations(s.max_iterations);
+      if(s.ilu_analysed_nonzeros != s.matrix->nonZeros() || s.ilu_analysed_size != s.matrix->rows()) {
+        s.ilu.preconditioner().setFillfactor(5); // 20% faster than Eigen's default 10 on refined joint and anchor
+        s.ilu.analyzePattern(*s.matrix);
+        s.ilu_analysed_nonzeros = s.matrix->nonZeros();
+        s.ilu_analysed_size = s.matrix->rows();
+      }
+      s.ilu.factorize(*s.matrix);
+      if(s.ilu.info() == Eigen::Success) return true;
+      s.mode = DIRECT;
+    }
     if(s.analysed_nonzeros != s.matrix->nonZeros() || s.analysed_size != s.matrix->rows()) {
       if(s.symmetric) s.ldlt.analyzePattern(*s.matrix);
       else s.lu.analyzePattern(*s.matrix);
@@ -146,9 +175,11 @@ private:
     return s.lu.info() == Eigen::Success;
   }
 
+  enum Mode { JACOBI, ILU, DIRECT };
   struct State
   {
-    bool symmetric = true, direct = false;
+    bool symmetric = true;
+    Mode mode = JACOBI;
     // 1e-5: two orders below the change of u and z per iteration (1e-3 to 1e-2). On the quality
     // benchmark (20 CAD and generated rows, contours, colours) F1 moves by at most .003 from 1e-6,
     // with 40% fewer Krylov iterations (benchmark/README.md).
@@ -156,11 +187,12 @@ private:
     int max_iterations = 200;
     const EigenType* matrix = nullptr; // the matrix to factorize: the caller's, or `copy`
     EigenType copy;
-    Eigen::Index analysed_nonzeros = -1, analysed_size = -1;
+    Eigen::Index analysed_nonzeros = -1, analysed_size = -1, ilu_analysed_nonzeros = -1, ilu_analysed_size = -1;
     internal::Csr_matrix csr;
     internal::Block_krylov krylov;
     Eigen::SimplicialLDLT<EigenType> ldlt;
     Eigen::SparseLU<EigenType, Eigen::COLAMDOrdering<int> > lu;
+    Eigen::BiCGSTAB<EigenType, Eigen::IncompleteLUT<double> > ilu;
   };
   std::shared_ptr<State> state_;
 };
