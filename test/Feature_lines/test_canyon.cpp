@@ -195,6 +195,16 @@ TEST(Canyon, AdaptiveSolverTakesTheIncompleteFactorizationWhereJacobiStalls)
       EXPECT_TRUE(solver.uses_factorization());
       EXPECT_FALSE(solver.uses_direct_solver()); // the incomplete factorization converged
     }
+    // A new matrix in the same pattern: the factors of the old one may be kept, the solution is the new one's.
+    Eigen::SparseMatrix<double> a2 = a;
+    for(int i = 0; i < n; ++i) a2.coeffRef(i, i) = 2.2 + 1e-5 * i;
+    const FL::Adaptive_sparse_solver::Matrix A2(a2);
+    Eigen::MatrixXd x = Eigen::MatrixXd::Zero(n, 2);
+    double d;
+    ASSERT_TRUE(solver.factor(A2, d));
+    ASSERT_TRUE(solver.solve_columns(b, x));
+    for(int c = 0; c < 2; ++c) EXPECT_LE((b.col(c) - a2 * x.col(c)).norm(), 1e-10 * b.col(c).norm()) << symmetric;
+    EXPECT_FALSE(solver.uses_direct_solver());
   }
 }
 

@@ -24,6 +24,38 @@
 
 namespace CGAL {
 namespace Feature_lines {
+namespace internal {
+
+// Eigen's IncompleteLUT as a preconditioner that is refactorized only when asked (`refresh()`): the
+// factors of an earlier matrix of the iterations stay a good preconditioner while the matrices change
+// little, and the factorization is most of the cost of a solve (on refined CAD meshes, 40% of the run).
+class Lagged_incomplete_lut
+{
+public:
+  typedef double Scalar;
+  template <class M> Lagged_incomplete_lut& analyzePattern(const M& a) { ilu_.analyzePattern(a); return *this; }
+  template <class M> Lagged_incomplete_lut& factorize(const M& a)
+  {
+    fresh_ = refresh_;
+    if(refresh_) ilu_.factorize(a);
+    refresh_ = false;
+    return *this;
+  }
+  template <class M> Lagged_incomplete_lut& compute(const M& a) { refresh_ = true; analyzePattern(a); return factorize(a); }
+  template <class Rhs> auto solve(const Rhs& b) const { return ilu_.solve(b); }
+  Eigen::ComputationInfo info() const { return ilu_.info(); }
+  /// The next `factorize()` factorizes again.
+  void refresh() { refresh_ = true; }
+  /// Whether the last `factorize()` factorized its matrix.
+  bool fresh() const { return fresh_; }
+  Eigen::IncompleteLUT<double>& factors() { return ilu_; }
+
+private:
+  Eigen::IncompleteLUT<double> ilu_;
+  bool refresh_ = true, fresh_ = false;
+};
+
+} // namespace internal
 
 /*!
  * \ingroup PkgFeatureLinesCanyon
@@ -36,9 +68,10 @@ namespace Feature_lines {
  * depend on the number of threads. If that does not converge within `max_krylov_iterations()`
  * iterations, it switches for the rest of its life to `Eigen::BiCGSTAB` preconditioned by
  * `Eigen::IncompleteLUT` (fill factor 5; on the slivers of refined CAD meshes it converges in 1 to 4
- * iterations where the diagonal needs hundreds), and if that fails too, to `Eigen::SimplicialLDLT`
- * (symmetric) or `Eigen::SparseLU`. Either analyses the sparsity pattern once and refactorizes the
- * values at each call of `factor()`; both run on one thread, with the same results.
+ * iterations where the diagonal needs hundreds; it is refactorized only once a solve takes more than
+ * 6 iterations), and if that fails too, to `Eigen::SimplicialLDLT` (symmetric) or `Eigen::SparseLU`,
+ * refactorized at each call of `factor()`. Either analyses the sparsity pattern once; both run on one
+ * thread, with the same results.
  * Copies share their state, as copies of `CGAL::Eigen_solver_traits` do.
  */
 class Adaptive_sparse_solver
@@ -118,13 +151,22 @@ public:
       if(!factorize()) return false;
     }
     if(s.mode == ILU) {
-      bool ok = true;
-      for(Eigen::Index c = 0; c < B.cols() && ok; ++c) {
-        const Eigen::VectorXd b = B.col(c), guess = X.col(c);
-        X.col(c) = s.ilu.solveWithGuess(b, guess);
-        ok = s.ilu.info() == Eigen::Success && internal::all_finite(X.col(c));
+      const Eigen::MatrixXd guess = X;
+      for(;;) {
+        bool ok = true;
+        for(Eigen::Index c = 0; c < B.cols() && ok; ++c) {
+          const Eigen::VectorXd b = B.col(c);
+          X.col(c) = s.ilu.solveWithGuess(b, guess.col(c));
+          ok = s.ilu.info() == Eigen::Success && internal::all_finite(X.col(c));
+          // Fresh factors take 1 to 4 iterations: more than 6 says they are stale.
+          if(s.ilu.iterations() > 6) s.ilu.preconditioner().refresh();
+        }
+        if(ok) return true;
+        if(s.ilu.preconditioner().fresh()) break;
+        s.ilu.preconditioner().refresh(); // the factors of an earlier matrix failed: again with this one's
+        s.ilu.factorize(*s.matrix);
+        if(s.ilu.info() != Eigen::Success) break;
       }
-      if(ok) return true;
       s.mode = DIRECT; // stalled again: factorize from now on
       if(!factorize()) return false;
     }
@@ -152,7 +194,7 @@ private:
     if(s.mode == ILU) {
       s.ilu.setTolerance(s.tolerance).setMaxIterations(s.max_iterations);
       if(s.ilu_analysed_nonzeros != s.matrix->nonZeros() || s.ilu_analysed_size != s.matrix->rows()) {
-        s.ilu.preconditioner().setFillfactor(5); // 20% faster than Eigen's default 10 on refined joint and anchor
+        s.ilu.preconditioner().factors().setFillfactor(5); // 20% faster than Eigen's default 10 on refined joint and anchor
         s.ilu.analyzePattern(*s.matrix);
         s.ilu_analysed_nonzeros = s.matrix->nonZeros();
         s.ilu_analysed_size = s.matrix->rows();
@@ -192,7 +234,7 @@ private:
     internal::Block_krylov krylov;
     Eigen::SimplicialLDLT<EigenType> ldlt;
     Eigen::SparseLU<EigenType, Eigen::COLAMDOrdering<int> > lu;
-    Eigen::BiCGSTAB<EigenType, Eigen::IncompleteLUT<double> > ilu;
+    Eigen::BiCGSTAB<EigenType, internal::Lagged_incomplete_lut> ilu; // its matrix is always the current one
   };
   std::shared_ptr<State> state_;
 };
