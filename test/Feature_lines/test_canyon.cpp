@@ -180,31 +180,27 @@ TEST(Canyon, AdaptiveSolverTakesTheIncompleteFactorizationWhereJacobiStalls)
     if(i + 1 < n) { t.emplace_back(i, i + 1, -1.); t.emplace_back(i + 1, i, -1.); }
   }
   a.setFromTriplets(t.begin(), t.end());
+  // A new matrix in the same pattern: the factors of the old one may be kept, the solution is the new one's.
+  Eigen::SparseMatrix<double> a2 = a;
+  for(int i = 0; i < n; ++i) a2.coeffRef(i, i) = 2.2 + 1e-5 * i;
+  const Eigen::MatrixXd b = Eigen::MatrixXd::Random(n, 2);
   for(bool symmetric : {true, false}) {
     FL::Adaptive_sparse_solver solver;
     solver.set_symmetric(symmetric);
     solver.set_tolerance(1e-10);
-    const FL::Adaptive_sparse_solver::Matrix A(a);
-    const Eigen::MatrixXd b = Eigen::MatrixXd::Random(n, 2);
-    for(int solve = 0; solve < 2; ++solve) { // the second one starts with the incomplete factorization
+    auto expect_solution = [&](const Eigen::SparseMatrix<double>& m) {
+      const FL::Adaptive_sparse_solver::Matrix M(m);
       Eigen::MatrixXd x = Eigen::MatrixXd::Zero(n, 2);
       double d;
-      ASSERT_TRUE(solver.factor(A, d));
+      ASSERT_TRUE(solver.factor(M, d));
       ASSERT_TRUE(solver.solve_columns(b, x));
-      for(int c = 0; c < 2; ++c) EXPECT_LE((b.col(c) - a * x.col(c)).norm(), 1e-10 * b.col(c).norm()) << symmetric;
+      for(int c = 0; c < 2; ++c) EXPECT_LE((b.col(c) - m * x.col(c)).norm(), 1e-10 * b.col(c).norm()) << symmetric;
       EXPECT_TRUE(solver.uses_factorization());
       EXPECT_FALSE(solver.uses_direct_solver()); // the incomplete factorization converged
-    }
-    // A new matrix in the same pattern: the factors of the old one may be kept, the solution is the new one's.
-    Eigen::SparseMatrix<double> a2 = a;
-    for(int i = 0; i < n; ++i) a2.coeffRef(i, i) = 2.2 + 1e-5 * i;
-    const FL::Adaptive_sparse_solver::Matrix A2(a2);
-    Eigen::MatrixXd x = Eigen::MatrixXd::Zero(n, 2);
-    double d;
-    ASSERT_TRUE(solver.factor(A2, d));
-    ASSERT_TRUE(solver.solve_columns(b, x));
-    for(int c = 0; c < 2; ++c) EXPECT_LE((b.col(c) - a2 * x.col(c)).norm(), 1e-10 * b.col(c).norm()) << symmetric;
-    EXPECT_FALSE(solver.uses_direct_solver());
+    };
+    expect_solution(a);
+    expect_solution(a); // starts with the incomplete factorization
+    expect_solution(a2);
   }
 }
 

@@ -39,15 +39,15 @@ inline std::vector<std::pair<long, long> > input_edge_support(const Refinement& 
   return s;
 }
 
+constexpr double clean_noise_floor_degrees = 8.; // median dihedral angle below which a mesh counts as clean
+constexpr double default_sharp_edge_angle = 30.; // degrees
+constexpr double edge_canyon_z = 0.5;
+
 /// On a clean coarse mesh the creases are input edges, which the lines on the refined mesh only run
 /// beside: there, the lines are the chains of input edges of dihedral angle at least `min_angle`
 /// (radians) that lie in the canyon of z (its mean over the refined vertices inside the edge below
 /// `edge_canyon_z`), then pruned, filtered by T(C) and split at corners as valley lines are. `z` is on
 /// `fine`, the geometry of `r.mesh`.
-constexpr double clean_noise_floor_degrees = 8.; // median dihedral angle below which a mesh counts as clean
-constexpr double default_sharp_edge_angle = 30.; // degrees
-constexpr double edge_canyon_z = 0.5;
-
 template <class InputGeometry, class Geometry>
 std::vector<std::vector<Vec3> > input_edge_lines(const InputGeometry& input, const Geometry& fine, const Refinement& r,
                                                  const std::vector<double>& z, const Valley_options& o, double min_angle)
