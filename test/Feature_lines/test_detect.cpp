@@ -128,6 +128,60 @@ TEST(Detect, CleanCoarseMeshGivesLinesOnItsSharpEdges)
   EXPECT_FALSE(on_sharp_edges(detect(noisy)));
 }
 
+TEST(Detect, EdgeFoldIsTheLargerFaceHeightTimesTheSineOfTheAngle)
+{
+  // Edge (0,0,0)-(1,0,0) between a face of height hc in the plane z = 0 and one of height hd turned by θ.
+  auto fold_of = [](double hc, double hd, double theta) {
+    test_meshes::Soup s;
+    s.points = {{0., 0., 0.}, {1., 0., 0.}, {0.3, hc, 0.}, {0.6, -hd * std::cos(theta), hd * std::sin(theta)}};
+    s.triangles = {{0, 1, 2}, {1, 0, 3}};
+    const Mesh m = test_meshes::to_mesh<Mesh>(s);
+    const FL::internal::Discrete_geometry<Mesh> g(m, get(CGAL::vertex_point, m));
+    auto at = [&](unsigned v) { return g.index(Mesh::Vertex_index(v)); }; // g orders the vertices its own way
+    EXPECT_EQ(FL::internal::edge_fold(g, at(0), at(2)), 0.); // a border edge
+    EXPECT_DOUBLE_EQ(FL::internal::median_edge_fold(g), FL::internal::edge_fold(g, at(0), at(1))); // the one interior edge
+    return FL::internal::edge_fold(g, at(0), at(1));
+  };
+  EXPECT_NEAR(fold_of(1., 0.3, CGAL_PI / 3), std::sin(CGAL_PI / 3), 1e-12);
+  EXPECT_NEAR(fold_of(0.3, 1., CGAL_PI / 3), std::sin(CGAL_PI / 3), 1e-12);
+  EXPECT_NEAR(fold_of(0.5, 0.5, CGAL_PI / 2), 0.5, 1e-12);
+  EXPECT_NEAR(fold_of(1., 1., 0.), 0., 1e-12);
+  // Two slivers of height 0.01 at 60°: an angle a crease could have, but a fold of less than 0.01.
+  EXPECT_LT(fold_of(0.01, 0.01, CGAL_PI / 3), 0.01);
+}
+
+// On a coarse CAD mesh under noise, the normals of its thin triangles flip (median dihedral angle
+// above 30°): the lines are the input edges of large fold, well ahead of detect_sharp_edges at every angle.
+TEST(Detect, NoisyCoarseMeshGivesLinesOnInputEdgesOfLargeFold)
+{
+  const std::string path = std::string(FEATURE_LINES_DATA_DIR) + "/meshes/joint.off";
+  Mesh clean;
+  if(std::string(FEATURE_LINES_DATA_DIR).empty() || !CGAL::IO::read_polygon_mesh(path, clean))
+    GTEST_SKIP() << "CGAL's data set (libcgal-demo) is not available";
+  Mesh noisy = clean;
+  quality::add_gaussian_noise(noisy, 0.2, 1);
+  {
+    const FL::internal::Discrete_geometry<Mesh> g(noisy, get(CGAL::vertex_point, noisy));
+    ASSERT_GE(FL::internal::median_dihedral_angle(g), FL::internal::flipped_noise_floor_degrees * CGAL_PI / 180.);
+    ASSERT_GE(g.mean_edge_length, FL::internal::coarse_mean_edge_fraction * g.bbox_diagonal);
+  }
+  const quality::Crease_truth truth = quality::crease_ground_truth(clean);
+  const quality::Polylines t = quality::carry_polylines(truth.chains, noisy);
+  const quality::Protocol pr{quality::bbox_diagonal(clean)};
+  const Lines lines = detect(noisy);
+  std::set<K::Point_3> vertex_points(noisy.points().begin(), noisy.points().end());
+  for(const auto& l : lines)
+    for(const auto& p : l) ASSERT_TRUE(vertex_points.count(p)) << "not on an input edge";
+  const double f1 = quality::score(lines, t, pr.tau(), pr.step()).f1;
+  double best_sharp_edges = 0.;
+  for(double angle : {20., 30., 45., 60.})
+    best_sharp_edges = (std::max)(best_sharp_edges, quality::score(quality::sharp_edge_polylines(noisy, angle), t, pr.tau(), pr.step()).f1);
+  EXPECT_GE(f1, 0.6);
+  EXPECT_GE(f1, best_sharp_edges + 0.1) << "detect_sharp_edges at its best angle: " << best_sharp_edges;
+  // Valley lines on the refined mesh (sharp_edge_angle 0: no lines on input edges) score far lower.
+  EXPECT_LT(quality::score(detect(noisy, FL::parameters::sharp_edge_angle(0.)), t, pr.tau(), pr.step()).f1, f1 - 0.1);
+}
+
 TEST(Detect, FandiskF1WithDefaults)
 {
   const std::string path = std::string(FEATURE_LINES_DATA_DIR) + "/meshes/fandisk.off";

@@ -69,7 +69,10 @@ namespace Feature_lines {
  *     its edges below 8°) the creases are input edges, which lines traced on the refined mesh only run beside: there the
  *     lines are the chains of input edges with a dihedral angle of at least this many degrees that lie in the canyon
  *     (mean z over the refined vertices inside the edge below 0.5), pruned, filtered by T(C) and split at corners as
- *     valley lines are. 0 traces valley lines there too.}
+ *     valley lines are. The same holds on a noisy coarse mesh whose thin triangles the noise flips (mean edge at least
+ *     7% of the bounding-box diagonal, median dihedral angle at least 30°), where an edge must also fold by at least
+ *     1.5 times the median fold of the input's edges (the fold: the larger distance of a face's far corner from the
+ *     other face's plane). 0 traces valley lines on all meshes.}
  *     \cgalParamType{double in [0, 180]} \cgalParamDefault{30 with `Measure::NORMALS`, 0 otherwise} \cgalParamNEnd
  *   \cgalParamNBegin{contrast_threshold} \cgalParamDescription{as in `extract_valley_lines()`; the noise floor is that of
  *     the input mesh} \cgalParamDefault{1 with `Measure::NORMALS` (on noisy coarse CAD meshes it drops lines along noisy
@@ -131,7 +134,12 @@ PolylineOutputIterator detect_feature_lines(const TriangleMesh& tm, PolylineOutp
   const bool needs_floor = valley.contrast_threshold > 0 || (refined && sharp_edge_angle > 0);
   const double noise_floor = needs_floor ? internal::median_dihedral_angle(input) : 0.;
   if(valley.contrast_threshold > 0) valley.noise_floor = noise_floor;
-  const bool on_input_edges = refined && sharp_edge_angle > 0 && noise_floor < internal::clean_noise_floor_degrees * CGAL_PI / 180.;
+  const double degree = CGAL_PI / 180.;
+  const bool clean = noise_floor < internal::clean_noise_floor_degrees * degree;
+  const bool flipped_by_noise = noise_floor >= internal::flipped_noise_floor_degrees * degree &&
+                                input.mean_edge_length >= internal::coarse_mean_edge_fraction * input.bbox_diagonal;
+  const bool on_input_edges = refined && sharp_edge_angle > 0 && (clean || flipped_by_noise);
+  const double min_fold = on_input_edges && !clean ? internal::edge_fold_factor * internal::median_edge_fold(input) : 0.;
 
   typedef typename internal::Get_system_solver<NP, internal_np::smoothing_solver_t, Default_smoothing_solver>::type US;
   typedef typename internal::Get_system_solver<NP, internal_np::canyon_solver_t, Default_canyon_solver>::type ZS;
@@ -166,7 +174,7 @@ PolylineOutputIterator detect_feature_lines(const TriangleMesh& tm, PolylineOutp
     const auto t3 = Clock::now();
     auto polylines = [&] {
       if constexpr(std::is_same_v<std::decay_t<decltype(g)>, internal::Discrete_geometry<internal::Refined_mesh> >)
-        if(on_input_edges) return internal::input_edge_lines(input, g, *refined, z, valley, sharp_edge_angle * CGAL_PI / 180.);
+        if(on_input_edges) return internal::input_edge_lines(input, g, *refined, z, valley, sharp_edge_angle * degree, min_fold);
       return internal::extract_valley_polylines(g, z, valley);
     }();
     t_lines = seconds(t3);

@@ -2,7 +2,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // Feature lines of a refined coarse mesh as chains of the input's edges: an input edge is a feature
-// where z, sampled at the refined vertices on it, stays low.
+// where z, sampled at the refined vertices on it, stays low, and where the input bends there (its
+// dihedral angle; under noise also its fold, which noise does not randomize as it does the angle).
 
 #ifndef CGAL_FEATURE_LINES_INTERNAL_INPUT_EDGE_LINES_H
 #define CGAL_FEATURE_LINES_INTERNAL_INPUT_EDGE_LINES_H
@@ -42,15 +43,67 @@ inline std::vector<std::pair<long, long> > input_edge_support(const Refinement& 
 constexpr double clean_noise_floor_degrees = 8.; // median dihedral angle below which a mesh counts as clean
 constexpr double default_sharp_edge_angle = 30.; // degrees
 constexpr double edge_canyon_z = 0.5;
+// Noisy input whose lines are input edges chosen by their fold: coarse (mean edge at least this share
+// of the bbox diagonal) and with a noise floor of at least `flipped_noise_floor_degrees`, where noise
+// flips the normals of the long thin triangles of CAD tessellations and the dihedral angle of an
+// edge no longer tells a crease from noise; an edge is kept if its fold is at least
+// `edge_fold_factor` times the median fold. Chosen on the quality benchmark (benchmark/README.md).
+constexpr double coarse_mean_edge_fraction = 0.07;
+constexpr double flipped_noise_floor_degrees = 30.;
+constexpr double edge_fold_factor = 1.5;
 
-/// On a clean coarse mesh the creases are input edges, which the lines on the refined mesh only run
+/// The fold of interior edge (i, j) of two faces: the larger of the distances of each face's far
+/// corner from the other face's plane, in input units; max(h1, h2) sin θ for faces of heights h1, h2
+/// meeting at the angle θ. Vertex noise of deviation σ turns the normal of a triangle of height h by
+/// about σ/h: between the thin triangles of a CAD tessellation it makes dihedral angles of tens of
+/// degrees, but a fold no larger than their heights.
+template <class Geometry>
+double edge_fold(const Geometry& g, std::size_t i, std::size_t j, const std::size_t (&face)[2])
+{
+  auto far_corner = [&](std::size_t f) {
+    const auto& c = g.faces[f];
+    return c[0] != i && c[0] != j ? c[0] : c[1] != i && c[1] != j ? c[1] : c[2];
+  };
+  double fold = 0.;
+  for(int a = 0; a < 2; ++a) // a unit normal (or 0 for a degenerate face), so the distance is in input units
+    fold = (std::max)(fold, std::abs(g.face_normal(face[a]).dot(g.input_points[far_corner(face[1 - a])] - g.input_points[i])));
+  return fold;
+}
+
+/// The fold of edge (i, j); 0 on a border or non-manifold edge.
+template <class Geometry>
+double edge_fold(const Geometry& g, std::size_t i, std::size_t j)
+{
+  std::size_t face[2];
+  return edge_faces(g, i, j, face) == 2 ? edge_fold(g, i, j, face) : 0.;
+}
+
+/// The median fold over the interior edges of g (0 if none): the scale of the noise where most edges
+/// are flat.
+template <class Geometry>
+double median_edge_fold(const Geometry& g)
+{
+  std::vector<double> folds;
+  std::size_t face[2];
+  for(const auto& t : g.faces)
+    for(int k = 0; k < 3; ++k) {
+      const std::size_t i = t[k], j = t[(k + 1) % 3];
+      if(i < j && edge_faces(g, i, j, face) == 2) folds.push_back(edge_fold(g, i, j, face));
+    }
+  if(folds.empty()) return 0.;
+  std::nth_element(folds.begin(), folds.begin() + std::ptrdiff_t(folds.size() / 2), folds.end());
+  return folds[folds.size() / 2];
+}
+
+/// On a coarse mesh the creases are input edges, which the lines on the refined mesh only run
 /// beside: there, the lines are the chains of input edges of dihedral angle at least `min_angle`
-/// (radians) that lie in the canyon of z (its mean over the refined vertices inside the edge below
-/// `edge_canyon_z`), then pruned, filtered by T(C) and split at corners as valley lines are. `z` is on
-/// `fine`, the geometry of `r.mesh`.
+/// (radians) and fold at least `min_fold` (input units) that lie in the canyon of z (its mean over the
+/// refined vertices inside the edge below `edge_canyon_z`), then pruned, filtered by T(C) and split at
+/// corners as valley lines are. `z` is on `fine`, the geometry of `r.mesh`.
 template <class InputGeometry, class Geometry>
 std::vector<std::vector<Vec3> > input_edge_lines(const InputGeometry& input, const Geometry& fine, const Refinement& r,
-                                                 const std::vector<double>& z, const Valley_options& o, double min_angle)
+                                                 const std::vector<double>& z, const Valley_options& o, double min_angle,
+                                                 double min_fold)
 {
   const std::vector<std::pair<long, long> > support = input_edge_support(r);
   std::map<std::pair<long, long>, std::pair<double, int> > edge_z; // sum and number of the z inside each edge
@@ -74,7 +127,8 @@ std::vector<std::vector<Vec3> > input_edge_lines(const InputGeometry& input, con
   };
   for(const auto& e : edge_z)
     if(e.second.first / e.second.second < edge_canyon_z &&
-       edge_dihedral_angle(input, std::size_t(e.first.first), std::size_t(e.first.second)) >= min_angle)
+       edge_dihedral_angle(input, std::size_t(e.first.first), std::size_t(e.first.second)) >= min_angle &&
+       (min_fold <= 0 || edge_fold(input, std::size_t(e.first.first), std::size_t(e.first.second)) >= min_fold))
       vg.add_segment(node(e.first.first), node(e.first.second));
   const double h = fine.mean_edge_length;
   prune_spurs(vg, o.spur_length, h);

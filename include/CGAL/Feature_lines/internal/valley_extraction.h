@@ -790,19 +790,27 @@ inline std::vector<std::vector<std::size_t> > split_at_corners(const Valley_grap
 
 // ---- contrast: normal jump across a line against the noise floor of the mesh ----------
 
-// Cosine of the dihedral angle of mesh edge (i, j), in [-1, 1] (1: flat); 1 on a border or non-manifold edge.
+// The faces of edge (i, j), into `face`: returns their number if at most 2, else 3.
 template <class Geometry>
-double edge_dihedral_cosine(const Geometry& g, std::size_t i, std::size_t j)
+int edge_faces(const Geometry& g, std::size_t i, std::size_t j, std::size_t (&face)[2])
 {
-  Vec3 n[2];
   int k = 0;
   for(std::size_t f : g.vertex_faces[i]) {
     const auto& c = g.faces[f];
     if(c[0] != j && c[1] != j && c[2] != j) continue;
-    if(k == 2) return 1.;
-    n[k++] = g.face_normal(f);
+    if(k == 2) return 3;
+    face[k++] = f;
   }
-  return k == 2 ? (std::max)(-1., (std::min)(1., n[0].dot(n[1]))) : 1.;
+  return k;
+}
+
+// Cosine of the dihedral angle of mesh edge (i, j), in [-1, 1] (1: flat); 1 on a border or non-manifold edge.
+template <class Geometry>
+double edge_dihedral_cosine(const Geometry& g, std::size_t i, std::size_t j)
+{
+  std::size_t face[2];
+  if(edge_faces(g, i, j, face) != 2) return 1.;
+  return (std::max)(-1., (std::min)(1., g.face_normal(face[0]).dot(g.face_normal(face[1]))));
 }
 
 // Unsigned dihedral angle of mesh edge (i, j) in radians (0: flat); 0 on a border or non-manifold edge.
