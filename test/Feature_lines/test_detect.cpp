@@ -4,9 +4,11 @@
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/compute_normal.h>
+#include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
 #include <CGAL/Polyhedron_3.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+#include <CGAL/boost/graph/generators.h>
 
 #include <gtest/gtest.h>
 
@@ -180,6 +182,29 @@ TEST(Detect, NoisyCoarseMeshGivesLinesOnInputEdgesOfLargeFold)
   EXPECT_GE(f1, best_sharp_edges + 0.1) << "detect_sharp_edges at its best angle: " << best_sharp_edges;
   // Valley lines on the refined mesh (sharp_edge_angle 0: no lines on input edges) score far lower.
   EXPECT_LT(quality::score(detect(noisy, FL::parameters::sharp_edge_angle(0.)), t, pr.tau(), pr.step()).f1, f1 - 0.1);
+}
+
+// A plain cube and a tetrahedron: most of their edges are creases, so their median dihedral angle (90°,
+// 70.5°) looks like noise and their median fold is that of the creases; the creases are still found.
+TEST(Detect, PlainPolyhedraGiveEverySharpEdge)
+{
+  auto check = [](Mesh m, std::size_t sharp_edges, double total) {
+    CGAL::Polygon_mesh_processing::triangulate_faces(m);
+    const Lines lines = detect(m);
+    EXPECT_EQ(lines.size(), sharp_edges);
+    double length = 0.;
+    for(const auto& l : lines) {
+      ASSERT_EQ(l.size(), 2u); // one edge from corner to corner
+      length += std::sqrt(CGAL::squared_distance(l[0], l[1]));
+    }
+    EXPECT_NEAR(length, total, 1e-9);
+  };
+  typedef K::Point_3 P;
+  Mesh cube, tetrahedron;
+  CGAL::make_hexahedron(P(0, 0, 0), P(1, 0, 0), P(1, 1, 0), P(0, 1, 0), P(0, 1, 1), P(0, 0, 1), P(1, 0, 1), P(1, 1, 1), cube);
+  check(cube, 12, 12.);
+  CGAL::make_tetrahedron(P(0, 0, 0), P(1, 0, 0), P(0, 1, 0), P(0, 0, 1), tetrahedron);
+  check(tetrahedron, 6, 3. + 3. * std::sqrt(2.));
 }
 
 TEST(Detect, FandiskF1WithDefaults)

@@ -71,8 +71,8 @@ namespace Feature_lines {
  *     (mean z over the refined vertices inside the edge below 0.5), pruned, filtered by T(C) and split at corners as
  *     valley lines are. The same holds on a noisy coarse mesh whose thin triangles the noise flips (mean edge at least
  *     7% of the bounding-box diagonal, median dihedral angle at least 30°), where an edge must also fold by at least
- *     1.5 times the median fold of the input's edges (the fold: the larger distance of a face's far corner from the
- *     other face's plane). 0 traces valley lines on all meshes.}
+ *     1.5 times the median fold of the input's edges or 0.6 mean edge lengths (the fold: the larger distance of a
+ *     face's far corner from the other face's plane). 0 traces valley lines on all meshes.}
  *     \cgalParamType{double in [0, 180]} \cgalParamDefault{30 with `Measure::NORMALS`, 0 otherwise} \cgalParamNEnd
  *   \cgalParamNBegin{contrast_threshold} \cgalParamDescription{as in `extract_valley_lines()`; the noise floor is that of
  *     the input mesh} \cgalParamDefault{1 with `Measure::NORMALS` (on noisy coarse CAD meshes it drops lines along noisy
@@ -139,7 +139,7 @@ PolylineOutputIterator detect_feature_lines(const TriangleMesh& tm, PolylineOutp
   const bool flipped_by_noise = noise_floor >= internal::flipped_noise_floor_degrees * degree &&
                                 input.mean_edge_length >= internal::coarse_mean_edge_fraction * input.bbox_diagonal;
   const bool on_input_edges = refined && sharp_edge_angle > 0 && (clean || flipped_by_noise);
-  const double min_fold = on_input_edges && !clean ? internal::edge_fold_factor * internal::median_edge_fold(input) : 0.;
+  const double min_fold = on_input_edges && !clean ? internal::noisy_min_fold(input) : 0.;
 
   typedef typename internal::Get_system_solver<NP, internal_np::smoothing_solver_t, Default_smoothing_solver>::type US;
   typedef typename internal::Get_system_solver<NP, internal_np::canyon_solver_t, Default_canyon_solver>::type ZS;

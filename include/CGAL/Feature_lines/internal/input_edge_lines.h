@@ -47,10 +47,13 @@ constexpr double edge_canyon_z = 0.5;
 // of the bbox diagonal) and with a noise floor of at least `flipped_noise_floor_degrees`, where noise
 // flips the normals of the long thin triangles of CAD tessellations and the dihedral angle of an
 // edge no longer tells a crease from noise; an edge is kept if its fold is at least
-// `edge_fold_factor` times the median fold. Chosen on the quality benchmark (benchmark/README.md).
+// `edge_fold_factor` times the median fold, or `crease_fold` mean edge lengths (a clean cube or
+// tetrahedron, whose creases are most of its edges, has a noise floor of 70-90° and the median fold
+// of its creases). Chosen on the quality benchmark (benchmark/README.md).
 constexpr double coarse_mean_edge_fraction = 0.07;
 constexpr double flipped_noise_floor_degrees = 30.;
 constexpr double edge_fold_factor = 1.5;
+constexpr double crease_fold = 0.6;
 
 /// The fold of interior edge (i, j) of two faces: the larger of the distances of each face's far
 /// corner from the other face's plane, in input units; max(h1, h2) sin θ for faces of heights h1, h2
@@ -93,6 +96,13 @@ double median_edge_fold(const Geometry& g)
   if(folds.empty()) return 0.;
   std::nth_element(folds.begin(), folds.begin() + std::ptrdiff_t(folds.size() / 2), folds.end());
   return folds[folds.size() / 2];
+}
+
+/// The fold that input edges must reach on a noisy coarse mesh, in input units.
+template <class Geometry>
+double noisy_min_fold(const Geometry& input)
+{
+  return (std::min)(edge_fold_factor * median_edge_fold(input), crease_fold * input.mean_edge_length);
 }
 
 /// On a coarse mesh the creases are input edges, which the lines on the refined mesh only run
