@@ -204,6 +204,38 @@ TEST(Canyon, AdaptiveSolverTakesTheIncompleteFactorizationWhereJacobiStalls)
   }
 }
 
+// The default u-solver stops at a relative residual of 1e-4 (u reaches z only through |∇u|²), the
+// z-solver at 1e-5; a solve with each reaches its own tolerance and the looser one takes fewer iterations.
+TEST(Canyon, DefaultSmoothingSolverStopsAtALooserToleranceThanTheCanyonSolver)
+{
+  FL::Default_smoothing_solver u_solver;
+  FL::Default_canyon_solver z_solver;
+  EXPECT_EQ(u_solver.tolerance(), 1e-4);
+  EXPECT_EQ(z_solver.tolerance(), 1e-5);
+  const int n = 2000;
+  Eigen::SparseMatrix<double> a(n, n);
+  std::vector<Eigen::Triplet<double> > t;
+  for(int i = 0; i < n; ++i) {
+    t.emplace_back(i, i, 2.5);
+    if(i + 1 < n) { t.emplace_back(i, i + 1, -1.); t.emplace_back(i + 1, i, -1.); }
+  }
+  a.setFromTriplets(t.begin(), t.end());
+  const FL::Adaptive_sparse_solver::Matrix M(a);
+  const Eigen::MatrixXd b = Eigen::MatrixXd::Random(n, 1);
+  std::size_t krylov[2];
+  int k = 0;
+  for(FL::Adaptive_sparse_solver* solver : {static_cast<FL::Adaptive_sparse_solver*>(&u_solver), &z_solver}) {
+    Eigen::MatrixXd x = Eigen::MatrixXd::Zero(n, 1);
+    double d;
+    ASSERT_TRUE(solver->factor(M, d));
+    ASSERT_TRUE(solver->solve_columns(b, x));
+    EXPECT_LE((b - a * x).norm(), solver->tolerance() * b.norm());
+    EXPECT_FALSE(solver->uses_factorization());
+    krylov[k++] = solver->krylov_iterations();
+  }
+  EXPECT_LT(krylov[0], krylov[1]);
+}
+
 // A sparse n x n matrix with the 1-ring-like pattern of a path graph plus random long links,
 // diagonally dominant; symmetric if asked.
 Eigen::SparseMatrix<double> random_system(int n, bool symmetric, unsigned seed)

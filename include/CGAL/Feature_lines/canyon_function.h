@@ -32,8 +32,16 @@ namespace Feature_lines {
 constexpr double default_edge_length_unit = 0.07;
 
 /// \ingroup PkgFeatureLinesCanyon
-/// Default solver of the u-system (3.10): see `Adaptive_sparse_solver`.
-typedef Adaptive_sparse_solver Default_smoothing_solver;
+/// Default solver of the u-system (3.10): an `Adaptive_sparse_solver` with a relative tolerance of
+/// \f$10^{-4}\f$ instead of \f$10^{-5}\f$. u enters z only through \f$|\nabla u|^2\f$ in (3.11), smoothed
+/// again by the z-system; at 600K vertices this takes a third fewer Krylov iterations for u (about 10%
+/// less time per iteration) and moves two rows of the quality benchmark by at most .002 in F1
+/// (benchmark/README.md).
+class Default_smoothing_solver : public Adaptive_sparse_solver
+{
+public:
+  Default_smoothing_solver() { set_tolerance(1e-4); }
+};
 /// \ingroup PkgFeatureLinesCanyon
 /// Default solver of the z-system (3.11), symmetric positive definite once scaled by A_M.
 typedef Adaptive_sparse_solver Default_canyon_solver;

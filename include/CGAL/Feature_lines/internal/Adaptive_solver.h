@@ -224,7 +224,8 @@ private:
     Mode mode = JACOBI;
     // 1e-5: two orders below the change of u and z per iteration (1e-3 to 1e-2). On the quality
     // benchmark (20 CAD and generated rows, contours, colours) F1 moves by at most .003 from 1e-6,
-    // with 40% fewer Krylov iterations (benchmark/README.md).
+    // with 40% fewer Krylov iterations (benchmark/README.md). The default u-solver
+    // (`Default_smoothing_solver`) takes 1e-4.
     double tolerance = 1e-5;
     int max_iterations = 200;
     const EigenType* matrix = nullptr; // the matrix to factorize: the caller's, or `copy`

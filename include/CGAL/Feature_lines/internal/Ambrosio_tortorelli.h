@@ -196,8 +196,8 @@ private:
   template <class Solver>
   static void declare_symmetry(Solver&, bool, long) {}
 
-  template <class Solver> // solvers that can share their work vectors
-  static auto share_work_vectors(Solver& a, Solver& b, int) -> decltype(a.share_work_vectors_with(b), void())
+  template <class A, class B> // solvers that can share their work vectors (such as the two default ones)
+  static auto share_work_vectors(A& a, B& b, int) -> decltype(a.share_work_vectors_with(b), void())
   { a.share_work_vectors_with(b); }
   template <class A, class B>
   static void share_work_vectors(A&, B&, long) {}
