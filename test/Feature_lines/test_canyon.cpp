@@ -167,19 +167,27 @@ TEST(Canyon, AdaptiveSolverFallsBackToAFactorizationWhenKrylovStalls)
   EXPECT_LT((adaptive.solver().canyon() - direct.solver().canyon()).cwiseAbs().maxCoeff(), 1e-6);
 }
 
+// The n x n tridiagonal matrix with `diagonal` on its diagonal and -1 beside it: a path graph's
+// Laplacian shifted by diagonal - 2.
+Eigen::SparseMatrix<double> shifted_path_laplacian(int n, double diagonal)
+{
+  Eigen::SparseMatrix<double> a(n, n);
+  std::vector<Eigen::Triplet<double> > t;
+  for(int i = 0; i < n; ++i) {
+    t.emplace_back(i, i, diagonal);
+    if(i + 1 < n) { t.emplace_back(i, i + 1, -1.); t.emplace_back(i + 1, i, -1.); }
+  }
+  a.setFromTriplets(t.begin(), t.end());
+  return a;
+}
+
 // A path graph's Laplacian, barely shifted: its condition number (~1e6) keeps Jacobi-preconditioned
 // Krylov methods far from 1e-10 within 200 iterations, while its LU factors have no fill-in, so that the
 // incomplete factorization is nearly exact.
 TEST(Canyon, AdaptiveSolverTakesTheIncompleteFactorizationWhereJacobiStalls)
 {
   const int n = 20000;
-  Eigen::SparseMatrix<double> a(n, n);
-  std::vector<Eigen::Triplet<double> > t;
-  for(int i = 0; i < n; ++i) {
-    t.emplace_back(i, i, 2.00001);
-    if(i + 1 < n) { t.emplace_back(i, i + 1, -1.); t.emplace_back(i + 1, i, -1.); }
-  }
-  a.setFromTriplets(t.begin(), t.end());
+  const Eigen::SparseMatrix<double> a = shifted_path_laplacian(n, 2.00001);
   // A new matrix in the same pattern: the factors of the old one may be kept, the solution is the new one's.
   Eigen::SparseMatrix<double> a2 = a;
   for(int i = 0; i < n; ++i) a2.coeffRef(i, i) = 2.2 + 1e-5 * i;
@@ -213,13 +221,7 @@ TEST(Canyon, DefaultSmoothingSolverStopsAtALooserToleranceThanTheCanyonSolver)
   EXPECT_EQ(u_solver.tolerance(), 1e-4);
   EXPECT_EQ(z_solver.tolerance(), 1e-5);
   const int n = 2000;
-  Eigen::SparseMatrix<double> a(n, n);
-  std::vector<Eigen::Triplet<double> > t;
-  for(int i = 0; i < n; ++i) {
-    t.emplace_back(i, i, 2.5);
-    if(i + 1 < n) { t.emplace_back(i, i + 1, -1.); t.emplace_back(i + 1, i, -1.); }
-  }
-  a.setFromTriplets(t.begin(), t.end());
+  const Eigen::SparseMatrix<double> a = shifted_path_laplacian(n, 2.5); // condition number ~9
   const FL::Adaptive_sparse_solver::Matrix M(a);
   const Eigen::MatrixXd b = Eigen::MatrixXd::Random(n, 1);
   std::size_t krylov[2];
