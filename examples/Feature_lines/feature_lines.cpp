@@ -49,7 +49,7 @@ const char* usage =
     "                     [--contrast K] [--sharp-edge-angle DEG] [--quiet]\n"
     "  --measure: u0 (default normals); --refinement: internal subdivision to a mean edge of F x bbox diagonal (0: off)\n"
     "  --contrast, --sharp-edge-angle: the contrast filter on noisy meshes and the lines on input edges of clean coarse\n"
-    "    meshes (defaults 1 and 30 with the normals measure, 0 otherwise; 0: off)\n"
+    "    meshes (defaults 1 and automatic, from the angle histogram, with the normals measure; 0 otherwise; 0: off)\n"
     "  --svg: line drawing of the visible lines for --camera (default: an oblique view of the bounding box)\n"
     "  --loop: N steps of Loop subdivision of the input first (4^N times the faces)\n";
 
@@ -280,7 +280,7 @@ int main(int argc, char** argv)
                   .saliency_threshold(number("saliency", valley_defaults.saliency_threshold))
                   .refinement(number("refinement", 0.01))
                   .contrast_threshold(number("contrast", normals ? FL::internal::default_contrast_threshold : 0.))
-                  .sharp_edge_angle(number("sharp_edge_angle", normals ? FL::internal::default_sharp_edge_angle : 0.))
+                  .sharp_edge_angle(number("sharp_edge_angle", normals ? -1. : 0.)) // -1: automatic
                   .camera_position(camera)
                   .vertex_canyon_map(z)
                   .verbose(!quiet)

@@ -205,6 +205,51 @@ TEST(Detect, PlainPolyhedraGiveEverySharpEdge)
   check(cube, 12, 12.);
   CGAL::make_tetrahedron(P(0, 0, 0), P(1, 0, 0), P(0, 1, 0), P(0, 0, 1), tetrahedron);
   check(tetrahedron, 6, 3. + 3. * std::sqrt(2.));
+  // Every edge of a regular icosahedron is a crease of 41.8°, folding by 0.58 edge lengths only.
+  Mesh icosahedron;
+  CGAL::make_icosahedron(icosahedron, P(0, 0, 0), 1.);
+  double all_edges = 0.;
+  for(auto e : icosahedron.edges()) all_edges += std::sqrt(CGAL::squared_distance(
+      icosahedron.point(icosahedron.vertex(e, 0)), icosahedron.point(icosahedron.vertex(e, 1))));
+  check(icosahedron, 30, all_edges);
+}
+
+// On clean input the crease angle is the gap of the histogram of dihedral angles; noisy angles and a
+// regular polyhedron's tell apart from clean ones by their flat and moderately bent edges.
+TEST(Detect, CleanInputAndItsCreaseAngleFromTheAngleHistogram)
+{
+  namespace I = FL::internal;
+  std::vector<double> angles(600, 0.2); // flat parts
+  for(int k = 0; k < 100; ++k) angles.push_back(12. + 0.1 * k); // a fillet's edges: 12-22°
+  for(int k = 0; k < 60; ++k) angles.push_back(80. + 0.2 * k);  // creases: 80-92°
+  angles.push_back(50.);                                        // one stray angle inside the gap
+  EXPECT_NEAR(I::histogram_gap_angle(angles, 30.), 22. + 0.1 * (80. - 22.), 1e-9);
+  EXPECT_TRUE(I::looks_clean(angles, 0.2));
+  std::vector<double> spread; // no gap of 5 empty degrees: the fallback
+  for(int k = 0; k < 1700; ++k) spread.push_back(10. + 0.1 * k);
+  EXPECT_EQ(I::histogram_gap_angle(spread, 30.), 30.);
+  // Noisy: few flat edges, many at 5-30°, a median of 40° (not clean); an icosahedron's 41.8° (clean).
+  std::vector<double> noisy;
+  for(int k = 0; k < 100; ++k) noisy.push_back(0.8 * k);
+  EXPECT_FALSE(I::looks_clean(noisy, 40.));
+  EXPECT_TRUE(I::looks_clean(std::vector<double>(30, 41.8), 41.8));
+}
+
+// couplingdown.off: its fillets are tessellated by edges of 30-46°, its creases are sharper. With the
+// angle from the histogram the lines are its creases; a fixed 30° takes the fillets too.
+TEST(Detect, CleanCadMeshTakesItsCreaseAngleFromTheHistogram)
+{
+  const std::string path = std::string(FEATURE_LINES_DATA_DIR) + "/meshes/couplingdown.off";
+  Mesh m;
+  if(std::string(FEATURE_LINES_DATA_DIR).empty() || !CGAL::IO::read_polygon_mesh(path, m))
+    GTEST_SKIP() << "CGAL's data set (libcgal-demo) is not available";
+  const quality::Crease_truth truth = quality::crease_ground_truth(m);
+  const quality::Protocol pr{quality::bbox_diagonal(m)};
+  const quality::Scores s = quality::score(detect(m), truth.polylines, pr.tau(), pr.step());
+  EXPECT_GE(s.f1, 0.98) << "P " << s.precision << " R " << s.recall;
+  const quality::Scores fixed = quality::score(detect(m, FL::parameters::sharp_edge_angle(30.)), truth.polylines, pr.tau(), pr.step());
+  EXPECT_LT(fixed.precision, 0.6);
+  EXPECT_GE(fixed.recall, 0.98);
 }
 
 TEST(Detect, FandiskF1WithDefaults)
@@ -385,7 +430,7 @@ TEST(Detect, EmptyQuadAndBadParameters)
   EXPECT_THROW(detect(m, FL::parameters::beta(-1.)), std::invalid_argument);
   EXPECT_THROW(detect(m, FL::parameters::roi_threshold(std::nan(""))), std::invalid_argument);
   EXPECT_THROW(detect(m, FL::parameters::refinement(-0.5)), std::invalid_argument);
-  EXPECT_THROW(detect(m, FL::parameters::sharp_edge_angle(-1.)), std::invalid_argument);
+  EXPECT_THROW(detect(m, FL::parameters::sharp_edge_angle(std::nan(""))), std::invalid_argument);
   EXPECT_THROW(detect(m, FL::parameters::sharp_edge_angle(200.)), std::invalid_argument);
   EXPECT_THROW(detect(m, FL::parameters::measure(FL::Measure::CONTOUR)), std::invalid_argument); // no camera
   EXPECT_THROW(detect(m, FL::parameters::measure(FL::Measure::LIGHTNESS)), std::invalid_argument); // no colours

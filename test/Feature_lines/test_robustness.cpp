@@ -439,8 +439,10 @@ TEST(BadParameters, OutOfRangeValuesThroughTheWholePipeline)
 TEST(BadParameters, EdgeCasesThatAreValid)
 {
   const Mesh m = cube(6);
-  // No iteration: z stays 1, so there is no valley.
-  EXPECT_TRUE(detect(m, FL::parameters::number_of_iterations(0)).empty());
+  // No iteration: z stays 1, so there is no valley; the lines on the sharp edges of a clean coarse mesh
+  // do not read z.
+  EXPECT_TRUE(detect(m, FL::parameters::number_of_iterations(0).sharp_edge_angle(0.)).empty());
+  EXPECT_EQ(detect(m, FL::parameters::number_of_iterations(0)), detect(m));
   // A camera on a vertex: that vertex has no view direction and gets 0.
   const Point on_vertex = m.point(*m.vertices().begin());
   for(auto measure : {FL::Measure::CONTOUR, FL::Measure::CONTOUR_BAND, FL::Measure::VIEW_ALIGNMENT})

@@ -65,15 +65,20 @@ namespace Feature_lines {
  *     250,000 faces; on a refined mesh β is multiplied by 4 and u0 by 1/2. Lines are reported on the input surface and
  *     the output maps hold the values at the input vertices. 0 disables it.}
  *     \cgalParamType{double >= 0} \cgalParamDefault{0.01} \cgalParamNEnd
- *   \cgalParamNBegin{sharp_edge_angle} \cgalParamDescription{on a clean coarse mesh (refined, and the median dihedral angle of
- *     its edges below 8°) the creases are input edges, which lines traced on the refined mesh only run beside: there the
- *     lines are the chains of input edges with a dihedral angle of at least this many degrees that lie in the canyon
- *     (mean z over the refined vertices inside the edge below 0.5), pruned, filtered by T(C) and split at corners as
- *     valley lines are. The same holds on a noisy coarse mesh whose thin triangles the noise flips (mean edge at least
- *     7% of the bounding-box diagonal, median dihedral angle at least 30°), where an edge must also fold by at least
- *     1.5 times the median fold of the input's edges or 0.6 mean edge lengths (the fold: the larger distance of a
- *     face's far corner from the other face's plane). 0 traces valley lines on all meshes.}
- *     \cgalParamType{double in [0, 180]} \cgalParamDefault{30 with `Measure::NORMALS`, 0 otherwise} \cgalParamNEnd
+ *   \cgalParamNBegin{sharp_edge_angle} \cgalParamDescription{on a clean coarse mesh (refined, and the dihedral angles of
+ *     its edges noise-free: a median below 8°, or at least 15% of them below 1°, or less than 5% of them in [5°, 30°), as
+ *     on a regular polyhedron) the creases are input edges, which lines traced on the refined mesh only run beside:
+ *     there the lines are the chains of input edges with a dihedral angle of at least this many degrees, pruned and
+ *     split at corners as valley lines are (neither the canyon nor T(C) filters them: there is no noise to remove).
+ *     Chosen automatically (a negative value), it is the gap of the histogram of the input's dihedral angles: over 1°
+ *     bins from 10° up, the stretch with the most bins holding no angle below a bin with at least max(3, 0.5% of the
+ *     angles), a tenth of the way up it; 30° where no stretch has 5 empty bins. On a noisy coarse mesh whose thin
+ *     triangles the noise flips (mean edge at least 7% of the bounding-box diagonal, median dihedral angle at least
+ *     30°) the lines are the input edges of at least this angle (30° when automatic) that lie in the canyon (mean z
+ *     over the refined vertices inside the edge below 0.5) and fold by at least 1.5 times the median fold of the
+ *     input's edges or 0.6 mean edge lengths (the fold: the larger distance of a face's far corner from the other
+ *     face's plane). 0 traces valley lines on all meshes.}
+ *     \cgalParamType{double at most 180} \cgalParamDefault{automatic (-1) with `Measure::NORMALS`, 0 otherwise} \cgalParamNEnd
  *   \cgalParamNBegin{contrast_threshold} \cgalParamDescription{as in `extract_valley_lines()`; the noise floor is that of
  *     the input mesh} \cgalParamDefault{1 with `Measure::NORMALS` (on noisy coarse CAD meshes it drops lines along noisy
  *     edges; on the quality benchmark it leaves the clean rows as they are), 0 otherwise} \cgalParamNEnd
@@ -87,7 +92,7 @@ namespace Feature_lines {
  *     discretization, edge_length_unit, sparse_linear_solver, smoothing_solver, canyon_solver}
  *     \cgalParamDescription{as in `compute_canyon_function()`} \cgalParamNEnd
  *   \cgalParamNBegin{roi_threshold, saliency_threshold, interpolation, snap_to_vertices, gap_bridging, spur_length}
- *     \cgalParamDescription{as in `extract_valley_lines()`} \cgalParamNEnd
+ *     \cgalParamDescription{as in `extract_valley_lines()`; on clean coarse meshes (see `sharp_edge_angle`) T(C) is not applied} \cgalParamNEnd
  *   \cgalParamNBegin{vertex_point_map, geom_traits} \cgalParamDescription{as usual in \cgal} \cgalParamNEnd
  * \cgalNamedParamsEnd
  *
@@ -127,19 +132,31 @@ PolylineOutputIterator detect_feature_lines(const TriangleMesh& tm, PolylineOutp
   const std::optional<internal::Refinement> refined =
       levels > 0 ? internal::refine(input, levels) : std::optional<internal::Refinement>();
   // The noise floor of the contrast filter and of the choice of lines on input edges: of the input, not the refined mesh.
-  const double sharp_edge_angle = choose_parameter(get_parameter(np, internal_np::sharp_edge_angle),
-                                                   normals ? internal::default_sharp_edge_angle : 0.);
-  if(!(sharp_edge_angle >= 0 && sharp_edge_angle <= 180))
-    throw std::invalid_argument("CGAL::Feature_lines::detect_feature_lines: sharp_edge_angle must be in [0, 180] degrees (0 disables it)");
+  const double angle_parameter = choose_parameter(get_parameter(np, internal_np::sharp_edge_angle), normals ? -1. : 0.);
+  if(!(angle_parameter <= 180)) // NaN included
+    throw std::invalid_argument("CGAL::Feature_lines::detect_feature_lines: sharp_edge_angle must be at most 180 degrees "
+                                "(0 disables it, a negative value chooses it)");
+  const bool automatic_angle = angle_parameter < 0;
+  const double sharp_edge_angle = automatic_angle ? internal::default_sharp_edge_angle : angle_parameter;
   const bool needs_floor = valley.contrast_threshold > 0 || (refined && sharp_edge_angle > 0);
   const double noise_floor = needs_floor ? internal::median_dihedral_angle(input) : 0.;
   if(valley.contrast_threshold > 0) valley.noise_floor = noise_floor;
   const double degree = CGAL_PI / 180.;
-  const bool clean = noise_floor < internal::clean_noise_floor_degrees * degree;
-  const bool flipped_by_noise = noise_floor >= internal::flipped_noise_floor_degrees * degree &&
+  // Lines on input edges. On clean coarse input: every edge of at least the crease angle (automatic: the gap
+  // of the angle histogram), with neither the canyon test nor T(C), as there is no noise to remove. On
+  // coarse input whose normals noise flips: the edges of at least sharp_edge_angle that fold enough and
+  // lie in the canyon.
+  const bool input_edges_possible = refined && sharp_edge_angle > 0;
+  const std::vector<double> angles = input_edges_possible ? internal::interior_edge_angles_degrees(input) : std::vector<double>();
+  const bool clean = input_edges_possible && internal::looks_clean(angles, noise_floor / degree);
+  const bool flipped_by_noise = input_edges_possible && !clean &&
+                                noise_floor >= internal::flipped_noise_floor_degrees * degree &&
                                 input.mean_edge_length >= internal::coarse_mean_edge_fraction * input.bbox_diagonal;
-  const bool on_input_edges = refined && sharp_edge_angle > 0 && (clean || flipped_by_noise);
-  const double min_fold = on_input_edges && !clean ? internal::noisy_min_fold(input) : 0.;
+  const bool on_input_edges = clean || flipped_by_noise;
+  const double crease_angle = clean && automatic_angle ? internal::histogram_gap_angle(angles, sharp_edge_angle) : sharp_edge_angle;
+  const double min_fold = flipped_by_noise ? internal::noisy_min_fold(input) : 0.;
+  internal::Valley_options edge_options = valley;
+  if(clean) edge_options.saliency_threshold = 0.;
 
   typedef typename internal::Get_system_solver<NP, internal_np::smoothing_solver_t, Default_smoothing_solver>::type US;
   typedef typename internal::Get_system_solver<NP, internal_np::canyon_solver_t, Default_canyon_solver>::type ZS;
@@ -174,7 +191,8 @@ PolylineOutputIterator detect_feature_lines(const TriangleMesh& tm, PolylineOutp
     const auto t3 = Clock::now();
     auto polylines = [&] {
       if constexpr(std::is_same_v<std::decay_t<decltype(g)>, internal::Discrete_geometry<internal::Refined_mesh> >)
-        if(on_input_edges) return internal::input_edge_lines(input, g, *refined, z, valley, sharp_edge_angle * degree, min_fold);
+        if(on_input_edges)
+          return internal::input_edge_lines(input, g, *refined, z, edge_options, crease_angle * degree, min_fold, !clean);
       return internal::extract_valley_polylines(g, z, valley);
     }();
     t_lines = seconds(t3);

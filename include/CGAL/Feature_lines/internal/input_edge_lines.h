@@ -51,6 +51,13 @@ constexpr double edge_canyon_z = 0.5;
 // tetrahedron, whose creases are most of its edges, has a noise floor of 70-90° and the median fold
 // of its creases). Chosen on the quality benchmark (benchmark/README.md).
 constexpr double coarse_mean_edge_fraction = 0.07;
+// Clean input (looks_clean) and its crease angle (histogram_gap_angle); chosen on the quality benchmark.
+constexpr double flat_edge_degrees = 1.;
+constexpr double bent_edge_degrees = 5.;
+constexpr double clean_flat_share = 0.15;
+constexpr double polyhedral_bent_share = 0.05;
+constexpr double gap_floor_degrees = 10.;
+constexpr std::size_t min_gap_degrees = 5;
 constexpr double flipped_noise_floor_degrees = 30.;
 constexpr double edge_fold_factor = 1.5;
 constexpr double crease_fold = 0.6;
@@ -98,6 +105,69 @@ double median_edge_fold(const Geometry& g)
   return folds[folds.size() / 2];
 }
 
+/// The dihedral angles of the interior edges of g, in degrees.
+template <class Geometry>
+std::vector<double> interior_edge_angles_degrees(const Geometry& g)
+{
+  std::vector<double> angles;
+  std::size_t face[2];
+  for(const auto& t : g.faces)
+    for(int k = 0; k < 3; ++k) {
+      const std::size_t i = t[k], j = t[(k + 1) % 3];
+      if(i < j && edge_faces(g, i, j, face) == 2) angles.push_back(edge_dihedral_angle(g, i, j) * 180. / CGAL_PI);
+    }
+  return angles;
+}
+
+/// Whether the dihedral angles of a mesh (degrees) look noise-free: their median below
+/// `clean_noise_floor_degrees`, or many flat edges (vertex noise of 0.1 mean edge lengths leaves 0-5%
+/// below `flat_edge_degrees`; the clean CAD meshes of the benchmark have 28-93%), or almost no edge
+/// bent by a moderate angle, in [`bent_edge_degrees`, `flipped_noise_floor_degrees`) (a regular
+/// polyhedron, all of whose edges are creases; noisy meshes have 11-70% there).
+inline bool looks_clean(const std::vector<double>& angles, double median_degrees)
+{
+  if(median_degrees < clean_noise_floor_degrees || angles.empty()) return true;
+  const auto flat = std::count_if(angles.begin(), angles.end(), [](double a) { return a < flat_edge_degrees; });
+  const auto bent = std::count_if(angles.begin(), angles.end(),
+                                  [](double a) { return a >= bent_edge_degrees && a < flipped_noise_floor_degrees; });
+  const double n = double(angles.size());
+  return double(flat) >= clean_flat_share * n || double(bent) < polyhedral_bent_share * n;
+}
+
+/// The crease angle of a clean mesh, in degrees: on a CAD tessellation the edges of flat and smoothly
+/// curved parts and the creases make separate clusters of dihedral angles. Over 1° bins from
+/// `gap_floor_degrees` up, a bin is occupied when it holds at least max(3, 0.5% of those angles); of
+/// the stretches of unoccupied bins below an occupied one, the gap is the one with the most empty
+/// bins, and the angle lies a tenth of the way up it (the few angles inside a gap are creases that fade
+/// out). `fallback` where no stretch has `min_gap_degrees` empty bins.
+inline double histogram_gap_angle(const std::vector<double>& angles, double fallback)
+{
+  std::vector<std::size_t> bin(std::size_t(180. - gap_floor_degrees) + 1, 0);
+  std::size_t above = 0;
+  for(double a : angles)
+    if(a >= gap_floor_degrees) {
+      ++bin[(std::min)(bin.size() - 1, std::size_t(a - gap_floor_degrees))];
+      ++above;
+    }
+  const std::size_t occupied = (std::max)(std::size_t(3), std::size_t(std::ceil(0.005 * double(above))));
+  double start = gap_floor_degrees, angle = fallback;
+  std::size_t empty = 0, most_empty = 0;
+  for(std::size_t b = 0; b < bin.size(); ++b) {
+    if(bin[b] < occupied) {
+      empty += bin[b] == 0;
+      continue;
+    }
+    const double end = gap_floor_degrees + double(b);
+    if(empty >= min_gap_degrees && empty > most_empty) {
+      most_empty = empty;
+      angle = start + 0.1 * (end - start);
+    }
+    start = end + 1.;
+    empty = 0;
+  }
+  return angle;
+}
+
 /// The fold that input edges must reach on a noisy coarse mesh, in input units.
 template <class Geometry>
 double noisy_min_fold(const Geometry& input)
@@ -107,13 +177,13 @@ double noisy_min_fold(const Geometry& input)
 
 /// On a coarse mesh the creases are input edges, which the lines on the refined mesh only run
 /// beside: there, the lines are the chains of input edges of dihedral angle at least `min_angle`
-/// (radians) and fold at least `min_fold` (input units) that lie in the canyon of z (its mean over the
-/// refined vertices inside the edge below `edge_canyon_z`), then pruned, filtered by T(C) and split at
-/// corners as valley lines are. `z` is on `fine`, the geometry of `r.mesh`.
+/// (radians) and fold at least `min_fold` (input units), if `in_canyon` those that lie in the canyon of
+/// z (its mean over the refined vertices inside the edge below `edge_canyon_z`), then pruned, filtered
+/// by T(C) and split at corners as valley lines are. `z` is on `fine`, the geometry of `r.mesh`.
 template <class InputGeometry, class Geometry>
 std::vector<std::vector<Vec3> > input_edge_lines(const InputGeometry& input, const Geometry& fine, const Refinement& r,
                                                  const std::vector<double>& z, const Valley_options& o, double min_angle,
-                                                 double min_fold)
+                                                 double min_fold, bool in_canyon)
 {
   const std::vector<std::pair<long, long> > support = input_edge_support(r);
   std::map<std::pair<long, long>, std::pair<double, int> > edge_z; // sum and number of the z inside each edge
@@ -136,7 +206,7 @@ std::vector<std::vector<Vec3> > input_edge_lines(const InputGeometry& input, con
     return vg.node({0, u, u}, {input.input_points[u], vertex_z[u], {u, u, u}, 1, Vec3::Zero()});
   };
   for(const auto& e : edge_z)
-    if(e.second.first / e.second.second < edge_canyon_z &&
+    if((!in_canyon || e.second.first / e.second.second < edge_canyon_z) &&
        edge_dihedral_angle(input, std::size_t(e.first.first), std::size_t(e.first.second)) >= min_angle &&
        (min_fold <= 0 || edge_fold(input, std::size_t(e.first.first), std::size_t(e.first.second)) >= min_fold))
       vg.add_segment(node(e.first.first), node(e.first.second));
