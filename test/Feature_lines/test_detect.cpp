@@ -182,6 +182,9 @@ TEST(Detect, NoisyCoarseMeshGivesLinesOnInputEdgesOfLargeFold)
   EXPECT_GE(f1, best_sharp_edges + 0.1) << "detect_sharp_edges at its best angle: " << best_sharp_edges;
   // Valley lines on the refined mesh (sharp_edge_angle 0: no lines on input edges) score far lower.
   EXPECT_LT(quality::score(detect(noisy, FL::parameters::sharp_edge_angle(0.)), t, pr.tau(), pr.step()).f1, f1 - 0.1);
+  // T(C) does not filter lines on input edges, noisy or clean.
+  EXPECT_EQ(detect(noisy, FL::parameters::saliency_threshold(50.)), lines);
+  EXPECT_EQ(detect(clean, FL::parameters::saliency_threshold(50.)), detect(clean));
 }
 
 // A plain cube and a tetrahedron: most of their edges are creases, so their median dihedral angle (90°,

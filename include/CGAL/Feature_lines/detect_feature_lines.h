@@ -69,7 +69,7 @@ namespace Feature_lines {
  *     its edges noise-free: a median below 8°, or at least 15% of them below 1°, or less than 5% of them in [5°, 30°), as
  *     on a regular polyhedron) the creases are input edges, which lines traced on the refined mesh only run beside:
  *     there the lines are the chains of input edges with a dihedral angle of at least this many degrees, pruned and
- *     split at corners as valley lines are (neither the canyon nor T(C) filters them: there is no noise to remove).
+ *     split at corners as valley lines are (the canyon does not filter them: there is no noise to remove).
  *     Chosen automatically (a negative value), it is the gap of the histogram of the input's dihedral angles: over 1°
  *     bins from 10° up, the stretch with the most bins holding no angle below a bin with at least max(3, 0.5% of the
  *     angles), a tenth of the way up it; 30° where no stretch has 5 empty bins. On a noisy coarse mesh whose thin
@@ -77,7 +77,7 @@ namespace Feature_lines {
  *     30°) the lines are the input edges of at least this angle (30° when automatic) that lie in the canyon (mean z
  *     over the refined vertices inside the edge below 0.5) and fold by at least 1.5 times the median fold of the
  *     input's edges or 0.6 mean edge lengths (the fold: the larger distance of a face's far corner from the other
- *     face's plane). 0 traces valley lines on all meshes.}
+ *     face's plane). T(C) filters neither kind of lines on input edges. 0 traces valley lines on all meshes.}
  *     \cgalParamType{double at most 180} \cgalParamDefault{automatic (-1) with `Measure::NORMALS`, 0 otherwise} \cgalParamNEnd
  *   \cgalParamNBegin{contrast_threshold} \cgalParamDescription{as in `extract_valley_lines()`; the noise floor is that of
  *     the input mesh} \cgalParamDefault{1 with `Measure::NORMALS` (on noisy coarse CAD meshes it drops lines along noisy
@@ -92,7 +92,7 @@ namespace Feature_lines {
  *     discretization, edge_length_unit, sparse_linear_solver, smoothing_solver, canyon_solver}
  *     \cgalParamDescription{as in `compute_canyon_function()`} \cgalParamNEnd
  *   \cgalParamNBegin{roi_threshold, saliency_threshold, interpolation, snap_to_vertices, gap_bridging, spur_length}
- *     \cgalParamDescription{as in `extract_valley_lines()`; on clean coarse meshes (see `sharp_edge_angle`) T(C) is not applied} \cgalParamNEnd
+ *     \cgalParamDescription{as in `extract_valley_lines()`; T(C) does not filter lines on input edges (see `sharp_edge_angle`)} \cgalParamNEnd
  *   \cgalParamNBegin{vertex_point_map, geom_traits} \cgalParamDescription{as usual in \cgal} \cgalParamNEnd
  * \cgalNamedParamsEnd
  *
@@ -143,9 +143,9 @@ PolylineOutputIterator detect_feature_lines(const TriangleMesh& tm, PolylineOutp
   if(valley.contrast_threshold > 0) valley.noise_floor = noise_floor;
   const double degree = CGAL_PI / 180.;
   // Lines on input edges. On clean coarse input: every edge of at least the crease angle (automatic: the gap
-  // of the angle histogram), with neither the canyon test nor T(C), as there is no noise to remove. On
-  // coarse input whose normals noise flips: the edges of at least sharp_edge_angle that fold enough and
-  // lie in the canyon.
+  // of the angle histogram), without the canyon test, as there is no noise to remove. On coarse input whose
+  // normals noise flips: the edges of at least sharp_edge_angle that fold enough and lie in the canyon.
+  // T(C) filters neither (see input_edge_lines).
   const bool input_edges_possible = refined && sharp_edge_angle > 0;
   const std::vector<double> angles = input_edges_possible ? internal::interior_edge_angles_degrees(input) : std::vector<double>();
   const bool clean = input_edges_possible && internal::looks_clean(angles, noise_floor / degree);
@@ -155,8 +155,6 @@ PolylineOutputIterator detect_feature_lines(const TriangleMesh& tm, PolylineOutp
   const bool on_input_edges = clean || flipped_by_noise;
   const double crease_angle = clean && automatic_angle ? internal::histogram_gap_angle(angles, sharp_edge_angle) : sharp_edge_angle;
   const double min_fold = flipped_by_noise ? internal::noisy_min_fold(input) : 0.;
-  internal::Valley_options edge_options = valley;
-  if(clean) edge_options.saliency_threshold = 0.;
 
   typedef typename internal::Get_system_solver<NP, internal_np::smoothing_solver_t, Default_smoothing_solver>::type US;
   typedef typename internal::Get_system_solver<NP, internal_np::canyon_solver_t, Default_canyon_solver>::type ZS;
@@ -192,7 +190,7 @@ PolylineOutputIterator detect_feature_lines(const TriangleMesh& tm, PolylineOutp
     auto polylines = [&] {
       if constexpr(std::is_same_v<std::decay_t<decltype(g)>, internal::Discrete_geometry<internal::Refined_mesh> >)
         if(on_input_edges)
-          return internal::input_edge_lines(input, g, *refined, z, edge_options, crease_angle * degree, min_fold, !clean);
+          return internal::input_edge_lines(input, g, *refined, z, valley, crease_angle * degree, min_fold, !clean);
       return internal::extract_valley_polylines(g, z, valley);
     }();
     t_lines = seconds(t3);

@@ -178,8 +178,11 @@ double noisy_min_fold(const Geometry& input)
 /// On a coarse mesh the creases are input edges, which the lines on the refined mesh only run
 /// beside: there, the lines are the chains of input edges of dihedral angle at least `min_angle`
 /// (radians) and fold at least `min_fold` (input units), if `in_canyon` those that lie in the canyon of
-/// z (its mean over the refined vertices inside the edge below `edge_canyon_z`), then pruned, filtered
-/// by T(C) and split at corners as valley lines are. `z` is on `fine`, the geometry of `r.mesh`.
+/// z (its mean over the refined vertices inside the edge below `edge_canyon_z`), then pruned and split at
+/// corners as valley lines are. Not filtered by T(C) (in refined edge lengths): each edge has passed its
+/// tests, and T(C) dropped the short input edges of CAD tessellations, near creases and corners (on the
+/// quality benchmark every row of these lines was as good or better without it). `z` is on `fine`, the
+/// geometry of `r.mesh`.
 template <class InputGeometry, class Geometry>
 std::vector<std::vector<Vec3> > input_edge_lines(const InputGeometry& input, const Geometry& fine, const Refinement& r,
                                                  const std::vector<double>& z, const Valley_options& o, double min_angle,
@@ -212,7 +215,7 @@ std::vector<std::vector<Vec3> > input_edge_lines(const InputGeometry& input, con
       vg.add_segment(node(e.first.first), node(e.first.second));
   const double h = fine.mean_edge_length;
   prune_spurs(vg, o.spur_length, h);
-  return filtered_polylines(vg, o.saliency_threshold, h, [](const std::vector<std::size_t>&) { return true; });
+  return filtered_polylines(vg, 0., h, [](const std::vector<std::size_t>&) { return true; }); // no T(C): see above
 }
 
 } // namespace internal
