@@ -49,7 +49,7 @@ const char* usage =
     "                     [--contrast K] [--sharp-edge-angle DEG] [--quiet]\n"
     "  --measure: u0 (default normals); --refinement: internal subdivision to a mean edge of F x bbox diagonal (0: off)\n"
     "  --contrast, --sharp-edge-angle: the contrast filter on noisy meshes and the lines on input edges of clean coarse\n"
-    "    meshes (defaults 1 and automatic, from the angle histogram, with the normals measure; 0 otherwise; 0: off)\n"
+    "    meshes (defaults 1 and -1, automatic: from the angle histogram, with the normals measure; 0 otherwise; 0: off)\n"
     "  --svg: line drawing of the visible lines for --camera (default: an oblique view of the bounding box)\n"
     "  --loop: N steps of Loop subdivision of the input first (4^N times the faces)\n";
 

@@ -253,6 +253,7 @@ TEST(Detect, CleanCadMeshTakesItsCreaseAngleFromTheHistogram)
   const quality::Scores fixed = quality::score(detect(m, FL::parameters::sharp_edge_angle(30.)), truth.polylines, pr.tau(), pr.step());
   EXPECT_LT(fixed.precision, 0.6);
   EXPECT_GE(fixed.recall, 0.98);
+  EXPECT_EQ(detect(m, FL::parameters::sharp_edge_angle(-1.)), detect(m)); // negative: automatic, the default
 }
 
 TEST(Detect, FandiskF1WithDefaults)
