@@ -217,6 +217,32 @@ TEST(Detect, PlainPolyhedraGiveEverySharpEdge)
   check(icosahedron, 30, all_edges);
 }
 
+// A noisy coarse mesh of well-shaped triangles: noise turns their normals by about σ over their heights,
+// so the dihedral angle still tells the creases and the fold test (for thin triangles) is not applied.
+TEST(Detect, NoisyWellShapedCoarseMeshKeepsItsSharpEdgesByAngle)
+{
+  typedef K::Point_3 P;
+  Mesh icosahedron, cube;
+  CGAL::make_icosahedron(icosahedron, P(0, 0, 0), 1.);
+  CGAL::make_hexahedron(P(0, 0, 0), P(1, 0, 0), P(1, 1, 0), P(0, 1, 0), P(0, 1, 1), P(0, 0, 1), P(1, 0, 1), P(1, 1, 1), cube);
+  CGAL::Polygon_mesh_processing::triangulate_faces(cube);
+  {
+    const FL::internal::Discrete_geometry<Mesh> g(icosahedron, get(CGAL::vertex_point, icosahedron));
+    EXPECT_NEAR(FL::internal::first_quartile_face_quality(g), 1., 1e-12); // equilateral
+    const FL::internal::Discrete_geometry<Mesh> c(cube, get(CGAL::vertex_point, cube));
+    EXPECT_NEAR(FL::internal::first_quartile_face_quality(c), std::sqrt(3.) / 2., 1e-12); // right isosceles
+  }
+  const quality::Vertex_chains truth = quality::sharp_edge_chains(icosahedron, 30.);
+  ASSERT_EQ(truth.size(), 30u);
+  Mesh noisy = icosahedron;
+  quality::add_gaussian_noise(noisy, 0.05, 1); // two of the 30 edges fall below 30°: not clean
+  const FL::internal::Discrete_geometry<Mesh> g(noisy, get(CGAL::vertex_point, noisy));
+  EXPECT_EQ(FL::internal::noisy_min_fold(g), 0.);
+  const quality::Protocol pr{quality::bbox_diagonal(icosahedron)};
+  const quality::Scores s = quality::score(detect(noisy), quality::carry_polylines(truth, noisy), pr.tau(), pr.step());
+  EXPECT_GE(s.f1, 0.9) << "P " << s.precision << " R " << s.recall;
+}
+
 // On clean input the crease angle is the gap of the histogram of dihedral angles; noisy angles and a
 // regular polyhedron's tell apart from clean ones by their flat and moderately bent edges.
 TEST(Detect, CleanInputAndItsCreaseAngleFromTheAngleHistogram)

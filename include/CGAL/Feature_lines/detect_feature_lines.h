@@ -75,7 +75,8 @@ namespace Feature_lines {
  *     angles), a tenth of the way up it; 30° where no stretch has 5 empty bins. On a noisy coarse mesh whose thin
  *     triangles the noise flips (mean edge at least 7% of the bounding-box diagonal, median dihedral angle at least
  *     30°) the lines are the input edges of at least this angle (30° when automatic) that lie in the canyon (mean z
- *     over the refined vertices inside the edge below 0.5) and fold by at least 1.5 times the median fold of the
+ *     over the refined vertices inside the edge below 0.5) and, where the triangles are thin (the first quartile of
+ *     their quality 4√3 area / Σ squared edge lengths below 0.5), fold by at least 1.5 times the median fold of the
  *     input's edges or 0.6 mean edge lengths (the fold: the larger distance of a face's far corner from the other
  *     face's plane). T(C) filters neither kind of lines on input edges. 0 traces valley lines on all meshes.}
  *     \cgalParamType{double at most 180} \cgalParamDefault{automatic (-1) with `Measure::NORMALS`, 0 otherwise} \cgalParamNEnd

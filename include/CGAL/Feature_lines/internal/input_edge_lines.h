@@ -61,6 +61,10 @@ constexpr std::size_t min_gap_degrees = 5;
 constexpr double flipped_noise_floor_degrees = 30.;
 constexpr double edge_fold_factor = 1.5;
 constexpr double crease_fold = 0.6;
+// The fold test is for thin triangles: where the first quartile of face_quality is at least this, the
+// triangles are well shaped, noise turns their normals by about σ over their heights, and the angle
+// test (with the canyon) is enough. Chosen on the quality benchmark.
+constexpr double thin_face_quality = 0.5;
 
 /// The fold of interior edge (i, j) of two faces: the larger of the distances of each face's far
 /// corner from the other face's plane, in input units; max(h1, h2) sin θ for faces of heights h1, h2
@@ -168,10 +172,35 @@ inline double histogram_gap_angle(const std::vector<double>& angles, double fall
   return angle;
 }
 
-/// The fold that input edges must reach on a noisy coarse mesh, in input units.
+/// The shape quality of face f of g: 4√3 area / (sum of squared edge lengths), 1 for an equilateral
+/// triangle, 0 for a degenerate one.
+template <class Geometry>
+double face_quality(const Geometry& g, std::size_t f)
+{
+  const auto& t = g.faces[f];
+  const Vec3 &a = g.input_points[t[0]], &b = g.input_points[t[1]], &c = g.input_points[t[2]];
+  const double squares = (b - a).squaredNorm() + (c - b).squaredNorm() + (a - c).squaredNorm();
+  return squares > 0 ? 2. * std::sqrt(3.) * (b - a).cross(c - a).norm() / squares : 0.;
+}
+
+/// The first quartile of the face qualities of g (1 if it has no face): low on CAD tessellations made
+/// of long thin triangles (0.06-0.32 on those of the benchmark), high on well-shaped meshes (0.65-1).
+template <class Geometry>
+double first_quartile_face_quality(const Geometry& g)
+{
+  std::vector<double> q(g.faces.size());
+  for(std::size_t f = 0; f < q.size(); ++f) q[f] = face_quality(g, f);
+  if(q.empty()) return 1.;
+  std::nth_element(q.begin(), q.begin() + std::ptrdiff_t(q.size() / 4), q.end());
+  return q[q.size() / 4];
+}
+
+/// The fold that input edges must reach on a noisy coarse mesh, in input units: 0 (no fold test) where
+/// its triangles are well shaped.
 template <class Geometry>
 double noisy_min_fold(const Geometry& input)
 {
+  if(first_quartile_face_quality(input) >= thin_face_quality) return 0.;
   return (std::min)(edge_fold_factor * median_edge_fold(input), crease_fold * input.mean_edge_length);
 }
 
