@@ -12,6 +12,7 @@
 #include <CGAL/Feature_lines/internal/valley_extraction.h>
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <utility>
 #include <vector>
