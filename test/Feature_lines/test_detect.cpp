@@ -51,6 +51,21 @@ quality::Scores cad_scores(const cad_meshes::Cad_mesh& cad, double noise, Lines*
   return quality::score(lines, quality::carry_polylines(truth.chains, m), pr.tau(), pr.step());
 }
 
+// Reads `name` from CGAL's data set (data/meshes); false where the data set is not available.
+bool read_data_mesh(const std::string& name, Mesh& m)
+{
+  return !std::string(FEATURE_LINES_DATA_DIR).empty() &&
+         CGAL::IO::read_polygon_mesh(std::string(FEATURE_LINES_DATA_DIR) + "/meshes/" + name, m);
+}
+
+// Precision and recall of `lines` against the crease chains of the clean mesh m.
+quality::Scores crease_scores(const Mesh& m, const Lines& lines)
+{
+  const quality::Crease_truth truth = quality::crease_ground_truth(m);
+  const quality::Protocol pr{quality::bbox_diagonal(m)};
+  return quality::score(lines, truth.polylines, pr.tau(), pr.step());
+}
+
 double distance_to_segment(const K::Point_3& p, const K::Point_3& a, const K::Point_3& b)
 {
   return std::sqrt(CGAL::squared_distance(p, K::Segment_3(a, b)));
@@ -156,10 +171,8 @@ TEST(Detect, EdgeFoldIsTheLargerFaceHeightTimesTheSineOfTheAngle)
 // above 30°): the lines are the input edges of large fold, well ahead of detect_sharp_edges at every angle.
 TEST(Detect, NoisyCoarseMeshGivesLinesOnInputEdgesOfLargeFold)
 {
-  const std::string path = std::string(FEATURE_LINES_DATA_DIR) + "/meshes/joint.off";
   Mesh clean;
-  if(std::string(FEATURE_LINES_DATA_DIR).empty() || !CGAL::IO::read_polygon_mesh(path, clean))
-    GTEST_SKIP() << "CGAL's data set (libcgal-demo) is not available";
+  if(!read_data_mesh("joint.off", clean)) GTEST_SKIP() << "CGAL's data set (libcgal-demo) is not available";
   Mesh noisy = clean;
   quality::add_gaussian_noise(noisy, 0.2, 1);
   {
@@ -268,15 +281,11 @@ TEST(Detect, CleanInputAndItsCreaseAngleFromTheAngleHistogram)
 // angle from the histogram the lines are its creases; a fixed 30° takes the fillets too.
 TEST(Detect, CleanCadMeshTakesItsCreaseAngleFromTheHistogram)
 {
-  const std::string path = std::string(FEATURE_LINES_DATA_DIR) + "/meshes/couplingdown.off";
   Mesh m;
-  if(std::string(FEATURE_LINES_DATA_DIR).empty() || !CGAL::IO::read_polygon_mesh(path, m))
-    GTEST_SKIP() << "CGAL's data set (libcgal-demo) is not available";
-  const quality::Crease_truth truth = quality::crease_ground_truth(m);
-  const quality::Protocol pr{quality::bbox_diagonal(m)};
-  const quality::Scores s = quality::score(detect(m), truth.polylines, pr.tau(), pr.step());
+  if(!read_data_mesh("couplingdown.off", m)) GTEST_SKIP() << "CGAL's data set (libcgal-demo) is not available";
+  const quality::Scores s = crease_scores(m, detect(m));
   EXPECT_GE(s.f1, 0.98) << "P " << s.precision << " R " << s.recall;
-  const quality::Scores fixed = quality::score(detect(m, FL::parameters::sharp_edge_angle(30.)), truth.polylines, pr.tau(), pr.step());
+  const quality::Scores fixed = crease_scores(m, detect(m, FL::parameters::sharp_edge_angle(30.)));
   EXPECT_LT(fixed.precision, 0.6);
   EXPECT_GE(fixed.recall, 0.98);
   EXPECT_EQ(detect(m, FL::parameters::sharp_edge_angle(-1.)), detect(m)); // negative: automatic, the default
@@ -284,13 +293,9 @@ TEST(Detect, CleanCadMeshTakesItsCreaseAngleFromTheHistogram)
 
 TEST(Detect, FandiskF1WithDefaults)
 {
-  const std::string path = std::string(FEATURE_LINES_DATA_DIR) + "/meshes/fandisk.off";
   Mesh m;
-  if(std::string(FEATURE_LINES_DATA_DIR).empty() || !CGAL::IO::read_polygon_mesh(path, m))
-    GTEST_SKIP() << "CGAL's data set (libcgal-demo) is not available";
-  const quality::Crease_truth truth = quality::crease_ground_truth(m);
-  const quality::Protocol pr{quality::bbox_diagonal(m)};
-  const quality::Scores s = quality::score(detect(m), truth.polylines, pr.tau(), pr.step());
+  if(!read_data_mesh("fandisk.off", m)) GTEST_SKIP() << "CGAL's data set (libcgal-demo) is not available";
+  const quality::Scores s = crease_scores(m, detect(m));
   EXPECT_GE(s.f1, 0.9) << "P " << s.precision << " R " << s.recall;
 }
 
