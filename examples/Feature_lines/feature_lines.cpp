@@ -282,13 +282,13 @@ int main(int argc, char** argv)
                   .contrast_threshold(number("contrast", normals ? FL::internal::default_contrast_threshold : 0.))
                   .sharp_edge_angle(number("sharp_edge_angle", normals ? -1. : 0.)) // -1: automatic
                   .camera_position(camera)
-                  .vertex_canyon_map(z)
                   .verbose(!quiet)
                   .visitor([quiet](std::size_t k, double change) {
                     if(!quiet) std::cerr << "\riteration " << k << ", max |dz| = " << change << "   " << std::flush;
                     return true;
                   });
-    const auto lines = detect(mesh, o, np);
+    // z is asked for only when it is written: on clean coarse input the lines do not read it.
+    const auto lines = o.canyon_out.empty() ? detect(mesh, o, np) : detect(mesh, o, np.vertex_canyon_map(z));
     if(!quiet) std::cerr << "\n";
     write_lines(lines, o.output);
     if(!o.canyon_out.empty()) write_canyon_mesh(mesh, z, o.canyon_out);

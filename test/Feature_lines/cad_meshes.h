@@ -243,6 +243,42 @@ inline Cad_mesh capped_cylinder(std::size_t n = 64, std::size_t m = 24, double r
   return out;
 }
 
+// A block [0, w]² × [0, h] whose four vertical edges are rounded by fillets of radius r, each fillet
+// tessellated by k flat strips (an STL-like tessellation: strips and sides are single quads split in
+// two, the caps fans around their centres); closed and outward oriented. The strips turn by 90°/k
+// (45°/k at the fillets' ends), so the fillets are smooth; the creases are the two cap outlines.
+inline Cad_mesh filleted_block(std::size_t k = 3, double w = 1., double r = 0.3, double h = 2.)
+{
+  Cad_mesh c;
+  std::vector<std::array<double, 2> > profile; // counter-clockwise seen from +z
+  const double centre[4][2] = {{w - r, r}, {w - r, w - r}, {r, w - r}, {r, r}};
+  for(std::size_t corner = 0; corner < 4; ++corner)
+    for(std::size_t j = 0; j <= k; ++j) {
+      const double a = M_PI / 2 * (double(corner) - 1. + double(j) / double(k));
+      profile.push_back({centre[corner][0] + r * std::cos(a), centre[corner][1] + r * std::sin(a)});
+    }
+  const std::size_t n = profile.size();
+  for(double z : {0., h})
+    for(const auto& p : profile) c.soup.points.push_back({p[0], p[1], z});
+  c.soup.points.push_back({w / 2, w / 2, 0.});
+  c.soup.points.push_back({w / 2, w / 2, h});
+  const std::size_t bottom = 2 * n, top = 2 * n + 1;
+  for(std::size_t i = 0; i < n; ++i) {
+    const std::size_t j = (i + 1) % n;
+    c.soup.triangles.push_back({i, j, n + j});
+    c.soup.triangles.push_back({i, n + j, n + i});
+    c.soup.triangles.push_back({bottom, j, i});
+    c.soup.triangles.push_back({top, n + i, n + j});
+  }
+  for(double z : {0., h}) {
+    quality::Polyline outline;
+    for(const auto& p : profile) outline.push_back(quality::Point(p[0], p[1], z));
+    outline.push_back(outline.front());
+    c.creases.push_back(outline);
+  }
+  return c;
+}
+
 } // namespace cad_meshes
 
 #endif

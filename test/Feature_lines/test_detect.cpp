@@ -38,17 +38,16 @@ Lines detect(const TM& m, const NP& np = FL::parameters::default_values())
   return lines;
 }
 
-// Precision and recall of the default detector on a generated CAD mesh, clean or noisy.
+// Precision and recall of the default detector on a generated CAD mesh, clean or noisy, against its exact creases.
 quality::Scores cad_scores(const cad_meshes::Cad_mesh& cad, double noise, Lines* out = nullptr)
 {
   Mesh m = test_meshes::to_mesh<Mesh>(cad.soup);
   const Mesh clean = m;
   if(noise > 0) quality::add_gaussian_noise(m, noise, 3);
-  const quality::Crease_truth truth = quality::crease_ground_truth(clean);
   const quality::Protocol pr{quality::bbox_diagonal(clean)};
   const Lines lines = detect(m);
   if(out) *out = lines;
-  return quality::score(lines, quality::carry_polylines(truth.chains, m), pr.tau(), pr.step());
+  return quality::score(lines, cad.creases, pr.tau(), pr.step()); // the solid's creases, known by construction
 }
 
 // Reads `name` from CGAL's data set (data/meshes); false where the data set is not available.
@@ -145,6 +144,26 @@ TEST(Detect, CleanCoarseMeshGivesLinesOnItsSharpEdges)
   EXPECT_FALSE(on_sharp_edges(detect(noisy)));
 }
 
+// The lines of a clean coarse mesh do not read z: the canyon is solved only when an output map asks for it,
+// and the lines are the same either way.
+TEST(Detect, CleanCoarseMeshSkipsTheCanyonSolveUnlessAnOutputMapAsks)
+{
+  const Mesh m = test_meshes::to_mesh<Mesh>(cad_meshes::irregular_cube(6).soup);
+  std::size_t steps = 0;
+  auto count = [&steps](std::size_t, double) { ++steps; return true; };
+  const Lines lines = detect(m, FL::parameters::visitor(count));
+  EXPECT_EQ(steps, 0u);
+  EXPECT_EQ(lines.size(), 12u);
+  Mesh with_z = m;
+  auto z = with_z.add_property_map<Mesh::Vertex_index, double>("v:z", -1.).first;
+  EXPECT_EQ(detect(with_z, FL::parameters::visitor(count).vertex_canyon_map(z)), lines);
+  EXPECT_EQ(steps, std::size_t(FL::internal::default_number_of_iterations));
+  for(auto v : with_z.vertices()) {
+    EXPECT_GE(z[v], 0.);
+    EXPECT_LE(z[v], 1. + 1e-9);
+  }
+}
+
 TEST(Detect, EdgeFoldIsTheLargerFaceHeightTimesTheSineOfTheAngle)
 {
   // Edge (0,0,0)-(1,0,0) between a face of height hc in the plane z = 0 and one of height hd turned by θ.
@@ -156,7 +175,8 @@ TEST(Detect, EdgeFoldIsTheLargerFaceHeightTimesTheSineOfTheAngle)
     const FL::internal::Discrete_geometry<Mesh> g(m, get(CGAL::vertex_point, m));
     auto at = [&](unsigned v) { return g.index(Mesh::Vertex_index(v)); }; // g orders the vertices its own way
     EXPECT_EQ(FL::internal::edge_fold(g, at(0), at(2)), 0.); // a border edge
-    EXPECT_DOUBLE_EQ(FL::internal::median_edge_fold(g), FL::internal::edge_fold(g, at(0), at(1))); // the one interior edge
+    EXPECT_DOUBLE_EQ(FL::internal::Mesh_statistics<decltype(g)>(g).median_edge_fold(),
+                     FL::internal::edge_fold(g, at(0), at(1))); // the one interior edge
     return FL::internal::edge_fold(g, at(0), at(1));
   };
   EXPECT_NEAR(fold_of(1., 0.3, CGAL_PI / 3), std::sin(CGAL_PI / 3), 1e-12);
@@ -177,8 +197,8 @@ TEST(Detect, NoisyCoarseMeshGivesLinesOnInputEdgesOfLargeFold)
   quality::add_gaussian_noise(noisy, 0.2, 1);
   {
     const FL::internal::Discrete_geometry<Mesh> g(noisy, get(CGAL::vertex_point, noisy));
-    ASSERT_GE(FL::internal::median_dihedral_angle(g), FL::internal::flipped_noise_floor_degrees * CGAL_PI / 180.);
-    ASSERT_GE(g.mean_edge_length, FL::internal::coarse_mean_edge_fraction * g.bbox_diagonal);
+    ASSERT_EQ(FL::internal::analyze_input(FL::internal::Mesh_statistics<decltype(g)>(g), {}).regime,
+              FL::internal::Regime::NOISY_COARSE_THIN);
   }
   const quality::Crease_truth truth = quality::crease_ground_truth(clean);
   const quality::Polylines t = quality::carry_polylines(truth.chains, noisy);
@@ -241,16 +261,18 @@ TEST(Detect, NoisyWellShapedCoarseMeshKeepsItsSharpEdgesByAngle)
   CGAL::Polygon_mesh_processing::triangulate_faces(cube);
   {
     const FL::internal::Discrete_geometry<Mesh> g(icosahedron, get(CGAL::vertex_point, icosahedron));
-    EXPECT_NEAR(FL::internal::first_quartile_face_quality(g), 1., 1e-12); // equilateral
+    EXPECT_NEAR(FL::internal::Mesh_statistics<decltype(g)>(g).first_quartile_face_quality(), 1., 1e-12); // equilateral
     const FL::internal::Discrete_geometry<Mesh> c(cube, get(CGAL::vertex_point, cube));
-    EXPECT_NEAR(FL::internal::first_quartile_face_quality(c), std::sqrt(3.) / 2., 1e-12); // right isosceles
+    EXPECT_NEAR(FL::internal::Mesh_statistics<decltype(c)>(c).first_quartile_face_quality(), std::sqrt(3.) / 2., 1e-12); // right isosceles
   }
   const quality::Vertex_chains truth = quality::sharp_edge_chains(icosahedron, 30.);
   ASSERT_EQ(truth.size(), 30u);
   Mesh noisy = icosahedron;
   quality::add_gaussian_noise(noisy, 0.05, 1); // two of the 30 edges fall below 30°: not clean
   const FL::internal::Discrete_geometry<Mesh> g(noisy, get(CGAL::vertex_point, noisy));
-  EXPECT_EQ(FL::internal::noisy_min_fold(g), 0.);
+  const FL::internal::Input_analysis a = FL::internal::analyze_input(FL::internal::Mesh_statistics<decltype(g)>(g), {});
+  EXPECT_EQ(a.regime, FL::internal::Regime::NOISY_COARSE); // well shaped: no fold test
+  EXPECT_EQ(a.min_fold, 0.);
   const quality::Protocol pr{quality::bbox_diagonal(icosahedron)};
   const quality::Scores s = quality::score(detect(noisy), quality::carry_polylines(truth, noisy), pr.tau(), pr.step());
   EXPECT_GE(s.f1, 0.9) << "P " << s.precision << " R " << s.recall;
@@ -277,15 +299,18 @@ TEST(Detect, CleanInputAndItsCreaseAngleFromTheAngleHistogram)
   EXPECT_TRUE(I::looks_clean(std::vector<double>(30, 41.8), 41.8));
 }
 
-// couplingdown.off: its fillets are tessellated by edges of 30-46°, its creases are sharper. With the
-// angle from the histogram the lines are its creases; a fixed 30° takes the fillets too.
-TEST(Detect, CleanCadMeshTakesItsCreaseAngleFromTheHistogram)
+// A block whose vertical edges are filleted, each fillet tessellated by strips turning by 15° and 30°: its
+// creases are the cap outlines (90°). The automatic angle (the gap of the angle histogram) takes them and
+// leaves the fillets; a fixed 20° takes the fillets too. Truth: the solid's creases, known by construction.
+TEST(Detect, CleanFilletedBlockKeepsItsCreasesAndNotItsFillets)
 {
-  Mesh m;
-  if(!read_data_mesh("couplingdown.off", m)) GTEST_SKIP() << "CGAL's data set (libcgal-demo) is not available";
-  const quality::Scores s = crease_scores(m, detect(m));
+  const cad_meshes::Cad_mesh block = cad_meshes::filleted_block();
+  const Mesh m = test_meshes::to_mesh<Mesh>(block.soup);
+  const quality::Protocol pr{quality::bbox_diagonal(m)};
+  auto scores = [&](const Lines& lines) { return quality::score(lines, block.creases, pr.tau(), pr.step()); };
+  const quality::Scores s = scores(detect(m));
   EXPECT_GE(s.f1, 0.98) << "P " << s.precision << " R " << s.recall;
-  const quality::Scores fixed = crease_scores(m, detect(m, FL::parameters::sharp_edge_angle(30.)));
+  const quality::Scores fixed = scores(detect(m, FL::parameters::sharp_edge_angle(20.)));
   EXPECT_LT(fixed.precision, 0.6);
   EXPECT_GE(fixed.recall, 0.98);
   EXPECT_EQ(detect(m, FL::parameters::sharp_edge_angle(-1.)), detect(m)); // negative: automatic, the default

@@ -78,7 +78,7 @@ TEST(GaussianCurvature, GaussBonnetGenusZeroAndOne)
   for(int genus = 0; genus <= 1; ++genus) {
     Mesh m = test_meshes::to_mesh<Mesh>(genus == 0 ? test_meshes::icosphere(3) : test_meshes::torus(40, 24));
     const Geometry g(m, get(CGAL::vertex_point, m));
-    const auto k = g.gaussian_curvature();
+    const auto k = FL::internal::gaussian_curvature(g);
     double total = 0.;
     for(std::size_t i = 0; i < k.size(); ++i) total += k[i] * g.mixed_area[i];
     EXPECT_NEAR(total, 2 * CGAL_PI * (2 - 2 * genus), 1e-9) << "genus " << genus;
@@ -291,7 +291,7 @@ TEST(Normalization, NormalizedQuantitiesDoNotDependOnScale)
   Mesh b = a;
   for(auto v : b.vertices()) b.point(v) = K::Point_3(1e4 * a.point(v).x() + 7, 1e4 * a.point(v).y(), 1e4 * a.point(v).z());
   const Geometry ga(a, get(CGAL::vertex_point, a), 0.07), gb(b, get(CGAL::vertex_point, b), 0.07);
-  const auto ha = ga.mean_curvature(), hb = gb.mean_curvature();
+  const auto ha = FL::internal::mean_curvature(ga), hb = FL::internal::mean_curvature(gb);
   for(auto v : a.vertices()) { // b has a's vertex handles; each geometry numbers them its own way
     const std::size_t i = ga.index(v), j = gb.index(v);
     EXPECT_NEAR(ha[i], hb[j], 1e-9 * std::abs(ha[i]));

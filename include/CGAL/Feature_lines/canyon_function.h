@@ -33,10 +33,8 @@ constexpr double default_edge_length_unit = 0.07;
 
 /// \ingroup PkgFeatureLinesCanyon
 /// Default solver of the u-system (3.10): an `Adaptive_sparse_solver` with a relative tolerance of
-/// \f$10^{-4}\f$ instead of \f$10^{-5}\f$. u enters z only through \f$|\nabla u|^2\f$ in (3.11), smoothed
-/// again by the z-system; at 600K vertices this takes a third fewer Krylov iterations for u (about 10%
-/// less time per iteration) and moves two rows of the quality benchmark by at most .002 in F1
-/// (benchmark/README.md).
+/// \f$10^{-4}\f$, ten times that of the z-system: u enters z only through \f$|\nabla u|^2\f$ in (3.11),
+/// smoothed again by the z-system (measurements in benchmark/README.md).
 class Default_smoothing_solver : public Adaptive_sparse_solver
 {
 public:

@@ -7,22 +7,18 @@
 #ifndef CGAL_FEATURE_LINES_DETECT_FEATURE_LINES_H
 #define CGAL_FEATURE_LINES_DETECT_FEATURE_LINES_H
 
+#include <CGAL/Feature_lines/Measure.h>
+#include <CGAL/Feature_lines/Smoothing_discretization.h>
 #include <CGAL/Feature_lines/canyon_function.h>
 #include <CGAL/Feature_lines/measure_functions.h>
 #include <CGAL/Feature_lines/named_parameters.h>
 #include <CGAL/Feature_lines/valley_lines.h>
-#include <CGAL/Feature_lines/internal/pipeline_measure.h>
-#include <CGAL/Feature_lines/internal/input_edge_lines.h>
-#include <CGAL/Feature_lines/internal/refinement.h>
+#include <CGAL/Feature_lines/internal/Input_analysis.h>
+#include <CGAL/Feature_lines/internal/Mesh_statistics.h>
+#include <CGAL/Feature_lines/internal/Refined_surface.h>
+#include <CGAL/Feature_lines/internal/pipeline_stages.h>
 
 #include <CGAL/boost/graph/named_params_helper.h>
-
-#include <chrono>
-#include <cmath>
-#include <optional>
-#include <type_traits>
-#include <iostream>
-#include <vector>
 
 namespace CGAL {
 namespace Feature_lines {
@@ -33,8 +29,10 @@ namespace Feature_lines {
  * the Ambrosio–Tortorelli approximation of the Mumford–Shah functional on the surface (§3) and
  * extracted as valley lines of the canyon function z (§4).
  *
- * The call is `compute` u0 (a built-in `Measure` or a user map) → `compute_canyon_function()` →
- * `extract_valley_lines()`, with one geometry computed once and shared. All named parameters of
+ * The call is: check the parameters → analyze the input (its regime) → refine it if coarse → compute u0 (a
+ * built-in `Measure` or a user map) → `compute_canyon_function()` where the lines read z →
+ * `extract_valley_lines()` or lines on input edges; one geometry is computed once and shared. The
+ * user manual's "Architecture" section lists the stages and regimes. All named parameters of
  * those functions are accepted; the ones below are specific to the pipeline.
  *
  * \tparam TriangleMesh a model of `FaceListGraph` and `HalfedgeListGraph` (e.g. `Surface_mesh`, `Polyhedron_3`)
@@ -60,34 +58,28 @@ namespace Feature_lines {
  *     \cgalParamDefault{per measure: 0.5/`edge_length_unit` for normals, 1 for mean curvature, `edge_length_unit` for Gaussian curvature, 1/`edge_length_unit`
  *     for the contour measures and view alignment, 1/(25 `edge_length_unit`) for lightness (a jump of 25 L* acts like a 1 rad crease),
  *     1 for a user map} \cgalParamNEnd
- *   \cgalParamNBegin{refinement} \cgalParamDescription{the mesh is split by midpoint subdivision (the surface is
- *     unchanged) until its mean edge length is at most this fraction of the bounding-box diagonal, or it would exceed
- *     250,000 faces; on a refined mesh β is multiplied by 4 and u0 by 1/2. Lines are reported on the input surface and
- *     the output maps hold the values at the input vertices. 0 disables it.}
+ *   \cgalParamNBegin{refinement} \cgalParamDescription{a coarse mesh is split by midpoint subdivision (the surface
+ *     is unchanged) until its mean edge length is at most this fraction of the bounding-box diagonal, within a face
+ *     limit; what is done on the refined mesh depends on the regime of the input (see the user manual, "Architecture").
+ *     Lines are reported on the input surface and the output maps hold the values at the input vertices. 0 disables it.}
  *     \cgalParamType{double >= 0} \cgalParamDefault{0.01} \cgalParamNEnd
- *   \cgalParamNBegin{sharp_edge_angle} \cgalParamDescription{on a clean coarse mesh (refined, and the dihedral angles of
- *     its edges noise-free: a median below 8°, or at least 15% of them below 1°, or less than 5% of them in [5°, 30°), as
- *     on a regular polyhedron) the creases are input edges, which lines traced on the refined mesh only run beside:
- *     there the lines are the chains of input edges with a dihedral angle of at least this many degrees, pruned and
- *     split at corners as valley lines are (the canyon does not filter them: there is no noise to remove).
- *     Chosen automatically (a negative value), it is the gap of the histogram of the input's dihedral angles: over 1°
- *     bins from 10° up, the stretch with the most bins holding no angle below a bin with at least max(3, 0.5% of the
- *     angles), a tenth of the way up it; 30° where no stretch has 5 empty bins. On a noisy coarse mesh whose thin
- *     triangles the noise flips (mean edge at least 7% of the bounding-box diagonal, median dihedral angle at least
- *     30°) the lines are the input edges of at least this angle (30° when automatic) that lie in the canyon (mean z
- *     over the refined vertices inside the edge below 0.5) and, where the triangles are thin (the first quartile of
- *     their quality 4√3 area / Σ squared edge lengths below 0.5), fold by at least 1.5 times the median fold of the
- *     input's edges or 0.6 mean edge lengths (the fold: the larger distance of a face's far corner from the other
- *     face's plane). T(C) filters neither kind of lines on input edges. 0 traces valley lines on all meshes.}
+ *   \cgalParamNBegin{sharp_edge_angle} \cgalParamDescription{on coarse meshes that are clean, or noisy with a noise
+ *     floor that flips normals, the creases are input edges, which lines traced on the refined mesh only run beside:
+ *     there the lines are chains of input edges with a dihedral angle of at least this many degrees (and, under noise,
+ *     in the canyon of z; see the user manual, "Architecture"). A negative value chooses it: on clean input the gap of
+ *     the histogram of the input's dihedral angles, else 30°. T(C) does not filter lines on input edges. 0 traces
+ *     valley lines on all meshes.}
  *     \cgalParamType{double at most 180} \cgalParamDefault{automatic (-1) with `Measure::NORMALS`, 0 otherwise} \cgalParamNEnd
  *   \cgalParamNBegin{contrast_threshold} \cgalParamDescription{as in `extract_valley_lines()`; the noise floor is that of
  *     the input mesh} \cgalParamDefault{1 with `Measure::NORMALS` (on noisy coarse CAD meshes it drops lines along noisy
  *     edges; on the quality benchmark it leaves the clean rows as they are), 0 otherwise} \cgalParamNEnd
- *   \cgalParamNBegin{vertex_canyon_map} \cgalParamDescription{receives z} \cgalParamType{a `WritablePropertyMap` to a floating-point type}
+ *   \cgalParamNBegin{vertex_canyon_map} \cgalParamDescription{receives z (computed for it on clean coarse meshes,
+ *     whose lines do not read it)} \cgalParamType{a `WritablePropertyMap` to a floating-point type}
  *     \cgalParamDefault{none} \cgalParamNEnd
  *   \cgalParamNBegin{vertex_smoothed_map} \cgalParamDescription{receives u, in the units of u0}
  *     \cgalParamType{a `WritablePropertyMap` with the value type of u0} \cgalParamDefault{none} \cgalParamNEnd
- *   \cgalParamNBegin{verbose} \cgalParamDescription{print a summary with timings to `std::cerr`} \cgalParamType{bool}
+ *   \cgalParamNBegin{verbose} \cgalParamDescription{print the regime of the input with the statistics that chose it,
+ *     and a summary with timings, to `std::cerr`} \cgalParamType{bool}
  *     \cgalParamDefault{false} \cgalParamNEnd
  *   \cgalParamNBegin{alpha, beta, gamma, epsilon, time_step, number_of_iterations, convergence_tolerance, visitor,
  *     discretization, edge_length_unit, sparse_linear_solver, smoothing_solver, canyon_solver}
@@ -107,122 +99,30 @@ template <class TriangleMesh, class PolylineOutputIterator, class NP = parameter
 PolylineOutputIterator detect_feature_lines(const TriangleMesh& tm, PolylineOutputIterator out,
                                             const NP& np = parameters::default_values())
 {
-  using parameters::choose_parameter;
-  using parameters::get_parameter;
   typedef typename GetGeomTraits<TriangleMesh, NP>::type GT;
-  typedef typename GT::Point_3 Point;
-  typedef std::chrono::steady_clock Clock;
-  auto seconds = [](Clock::time_point a) { return std::chrono::duration<double>(Clock::now() - a).count(); };
-  const bool verbose = choose_parameter(get_parameter(np, CGAL::internal_np::verbose), false);
+  internal::Pipeline_timings timings;
+  const auto start = internal::Pipeline_timings::Clock::now();
 
-  const auto t0 = Clock::now();
-  const double unit = internal::edge_length_unit(np);
-  // The contrast filter reads the geometry: on by default only where u0 is the normal field.
-  constexpr bool user_measure = !parameters::is_default_parameter<NP, internal_np::vertex_measure_map_t>::value;
-  const bool normals = !user_measure && choose_parameter(get_parameter(np, internal_np::measure), Measure::NORMALS) == Measure::NORMALS;
-  internal::Valley_options valley =
-      internal::valley_options_from_parameters(np, normals ? internal::default_contrast_threshold : 0.);
-  internal::check_valley_options(valley, "detect_feature_lines");
-  const internal::Canyon_parameters canyon = internal::canyon_parameters(np);
-  const double relative_edge = choose_parameter(get_parameter(np, internal_np::refinement), 0.01);
-  if(!(relative_edge >= 0 && std::isfinite(relative_edge)))
-    throw std::invalid_argument("CGAL::Feature_lines::detect_feature_lines: refinement must be >= 0 (0 disables it)");
-  const auto input = internal::geometry_from_parameters(tm, np, unit);
+  internal::Pipeline_settings settings = internal::pipeline_settings(np);
+  const auto input = internal::geometry_from_parameters(tm, np, settings.unit);
   if(input.number_of_faces() == 0) return out;
-  const int levels = internal::refinement_levels(input, relative_edge, internal::max_refined_faces);
-  const std::optional<internal::Refinement> refined =
-      levels > 0 ? internal::refine(input, levels) : std::optional<internal::Refinement>();
-  // The noise floor of the contrast filter and of the choice of lines on input edges: of the input, not the refined mesh.
-  const double angle_parameter = choose_parameter(get_parameter(np, internal_np::sharp_edge_angle), normals ? -1. : 0.);
-  if(!(angle_parameter <= 180)) // NaN included
-    throw std::invalid_argument("CGAL::Feature_lines::detect_feature_lines: sharp_edge_angle must be at most 180 degrees "
-                                "(0 disables it, a negative value chooses it)");
-  const bool automatic_angle = angle_parameter < 0;
-  const double sharp_edge_angle = automatic_angle ? internal::default_sharp_edge_angle : angle_parameter;
-  const bool needs_floor = valley.contrast_threshold > 0 || (refined && sharp_edge_angle > 0);
-  const double noise_floor = needs_floor ? internal::median_dihedral_angle(input) : 0.;
-  if(valley.contrast_threshold > 0) valley.noise_floor = noise_floor;
-  const double degree = CGAL_PI / 180.;
-  // Lines on input edges. On clean coarse input: every edge of at least the crease angle (automatic: the gap
-  // of the angle histogram), without the canyon test, as there is no noise to remove. On coarse input whose
-  // normals noise flips: the edges of at least sharp_edge_angle that fold enough and lie in the canyon.
-  // T(C) filters neither (see input_edge_lines).
-  const bool input_edges_possible = refined && sharp_edge_angle > 0;
-  const std::vector<double> angles = input_edges_possible ? internal::interior_edge_angles_degrees(input) : std::vector<double>();
-  const bool clean = input_edges_possible && internal::looks_clean(angles, noise_floor / degree);
-  const bool flipped_by_noise = input_edges_possible && !clean &&
-                                noise_floor >= internal::flipped_noise_floor_degrees * degree &&
-                                input.mean_edge_length >= internal::coarse_mean_edge_fraction * input.bbox_diagonal;
-  const bool on_input_edges = clean || flipped_by_noise;
-  const double crease_angle = clean && automatic_angle ? internal::histogram_gap_angle(angles, sharp_edge_angle) : sharp_edge_angle;
-  const double min_fold = flipped_by_noise ? internal::noisy_min_fold(input) : 0.;
+  const internal::Mesh_statistics<std::decay_t<decltype(input)> > statistics(input);
+  internal::Input_analysis analysis = internal::analyze_input(statistics, settings.request);
+  const bool refine = analysis.needs_refined_surface(internal::asks_for_canyon_outputs<NP>());
+  const std::unique_ptr<const internal::Refined_surface> fine =
+      refine ? internal::refine_surface(input, analysis.statistics.refinement_levels, settings.unit) : nullptr;
+  if(refine && !fine) analysis = internal::without_refinement(analysis); // not manifold
+  if(settings.valley.contrast_threshold > 0) settings.valley.noise_floor = statistics.median_dihedral_angle_radians();
+  timings.geometry = internal::Pipeline_timings::since(start);
 
-  typedef typename internal::Get_system_solver<NP, internal_np::smoothing_solver_t, Default_smoothing_solver>::type US;
-  typedef typename internal::Get_system_solver<NP, internal_np::canyon_solver_t, Default_canyon_solver>::type ZS;
-  double t_measure = 0., t_canyon = 0., t_lines = 0.;
-  std::size_t iterations = 0, vertices = 0;
-  // The stages on the geometry `g` that is iterated on: the input's, or its refinement's.
-  auto run = [&](const auto& g) {
-    vertices = g.number_of_vertices();
-    const auto t1 = Clock::now();
-    auto measure = internal::pipeline_measure(g, input, refined ? &*refined : nullptr, np, unit);
-    t_measure = seconds(t1);
-    const auto t2 = Clock::now();
-    // On a refined mesh, β smooths over twice the refined edge length and u0 is halved, so
-    // that z reacts to the same jumps per edge; chosen on the quality benchmark (see the manual).
-    internal::Canyon_parameters c = canyon;
-    if(refined) {
-      c.beta *= 4.;
-      measure.values /= 2.;
-      measure.scale /= 2.;
-    }
-    std::vector<double> z;
-    { // the solver and its systems are released before the extraction
-      internal::Ambrosio_tortorelli<std::decay_t<decltype(g)>, US, ZS> at(
-          g, std::move(measure.values), c, internal::system_solver<US>(np, internal_np::smoothing_solver),
-          internal::system_solver<ZS>(np, internal_np::canyon_solver));
-      internal::iterate(at, np);
-      iterations = at.number_of_iterations();
-      t_canyon = seconds(t2);
-      internal::write_pipeline_outputs(input, g, bool(refined), at, measure.scale, np);
-      z.assign(at.canyon().data(), at.canyon().data() + at.canyon().size());
-    }
-    const auto t3 = Clock::now();
-    auto polylines = [&] {
-      if constexpr(std::is_same_v<std::decay_t<decltype(g)>, internal::Discrete_geometry<internal::Refined_mesh> >)
-        if(on_input_edges)
-          return internal::input_edge_lines(input, g, *refined, z, valley, crease_angle * degree, min_fold, !clean);
-      return internal::extract_valley_polylines(g, z, valley);
-    }();
-    t_lines = seconds(t3);
-    return polylines;
-  };
-  std::vector<std::vector<internal::Vec3> > lines;
-  double t_geometry = 0.;
-  if(refined) {
-    const internal::Discrete_geometry<internal::Refined_mesh> fine(refined->mesh, get(CGAL::vertex_point, refined->mesh), unit);
-    t_geometry = seconds(t0);
-    lines = run(fine);
-  } else {
-    t_geometry = seconds(t0);
-    lines = run(input);
-  }
+  const std::vector<std::vector<internal::Vec3> > lines =
+      fine ? internal::regime_lines(*fine, input, analysis, settings, np, timings)
+           : internal::regime_lines(internal::Input_surface(input), input, analysis, settings, np, timings);
 
-  double total_length = 0.;
-  for(const auto& line : lines) {
-    std::vector<Point> polyline;
-    polyline.reserve(line.size());
-    for(std::size_t i = 0; i < line.size(); ++i) {
-      polyline.emplace_back(line[i].x(), line[i].y(), line[i].z());
-      if(i > 0) total_length += (line[i] - line[i - 1]).norm();
-    }
-    *out++ = std::move(polyline);
-  }
-  if(verbose)
-    std::cerr << "detect_feature_lines: " << input.number_of_vertices() << " vertices (" << vertices << " after "
-              << (refined ? levels : 0) << " refinements), " << iterations
-              << " iterations, " << lines.size() << (on_input_edges ? " lines on input edges" : " lines") << ", total length " << total_length << "; seconds: geometry "
-              << t_geometry << ", measure " << t_measure << ", canyon " << t_canyon << ", lines " << t_lines << "\n";
+  double length = 0.;
+  out = internal::write_polylines<typename GT::Point_3>(lines, out, length);
+  if(settings.verbose)
+    internal::report(analysis, timings, fine ? fine->geometry().number_of_vertices() : 0, lines.size(), length);
   return out;
 }
 

@@ -99,7 +99,7 @@ void compute_mean_curvature(const TriangleMesh& tm, VertexScalarMap curvature,
                             const NP& np = parameters::default_values())
 {
   const auto g = internal::geometry_from_parameters(tm, np);
-  internal::write_vertex_values(g, g.mean_curvature(), curvature);
+  internal::write_vertex_values(g, internal::mean_curvature(g), curvature);
 }
 
 /*!
@@ -119,7 +119,7 @@ void compute_gaussian_curvature(const TriangleMesh& tm, VertexScalarMap curvatur
                                 const NP& np = parameters::default_values())
 {
   const auto g = internal::geometry_from_parameters(tm, np);
-  internal::write_vertex_values(g, g.gaussian_curvature(), curvature);
+  internal::write_vertex_values(g, internal::gaussian_curvature(g), curvature);
 }
 
 /*!

@@ -28,7 +28,7 @@ namespace internal {
 
 // Eigen's IncompleteLUT as a preconditioner that is refactorized only when asked (`refresh()`): the
 // factors of an earlier matrix of the iterations stay a good preconditioner while the matrices change
-// little, and the factorization is most of the cost of a solve (on refined CAD meshes, 40% of the run).
+// little, and the factorization is most of the cost of a solve.
 class Lagged_incomplete_lut
 {
 public:
@@ -194,7 +194,7 @@ private:
     if(s.mode == ILU) {
       s.ilu.setTolerance(s.tolerance).setMaxIterations(s.max_iterations);
       if(s.ilu_analysed_nonzeros != s.matrix->nonZeros() || s.ilu_analysed_size != s.matrix->rows()) {
-        s.ilu.preconditioner().factors().setFillfactor(5); // 20% faster than Eigen's default 10 on refined joint and anchor
+        s.ilu.preconditioner().factors().setFillfactor(5); // below Eigen's default 10: faster on refined CAD meshes (benchmark/README.md)
         s.ilu.analyzePattern(*s.matrix);
         s.ilu_analysed_nonzeros = s.matrix->nonZeros();
         s.ilu_analysed_size = s.matrix->rows();
@@ -222,10 +222,8 @@ private:
   {
     bool symmetric = true;
     Mode mode = JACOBI;
-    // 1e-5: two orders below the change of u and z per iteration (1e-3 to 1e-2). On the quality
-    // benchmark (20 CAD and generated rows, contours, colours) F1 moves by at most .003 from 1e-6,
-    // with 40% fewer Krylov iterations (benchmark/README.md). The default u-solver
-    // (`Default_smoothing_solver`) takes 1e-4.
+    // Relative residual: two orders below the change of u and z per iteration (1e-3 to 1e-2); the
+    // default u-solver (`Default_smoothing_solver`) takes 1e-4 (benchmark/README.md).
     double tolerance = 1e-5;
     int max_iterations = 200;
     const EigenType* matrix = nullptr; // the matrix to factorize: the caller's, or `copy`

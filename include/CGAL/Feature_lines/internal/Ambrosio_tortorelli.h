@@ -8,6 +8,7 @@
 #ifndef CGAL_FEATURE_LINES_INTERNAL_AMBROSIO_TORTORELLI_H
 #define CGAL_FEATURE_LINES_INTERNAL_AMBROSIO_TORTORELLI_H
 
+#include <CGAL/Feature_lines/Smoothing_discretization.h>
 #include <CGAL/Feature_lines/internal/Discrete_geometry.h>
 #include <CGAL/Feature_lines/internal/Fixed_pattern_system.h>
 #include <CGAL/Feature_lines/internal/parallel.h>
@@ -24,22 +25,12 @@
 
 namespace CGAL {
 namespace Feature_lines {
-
-/// \ingroup PkgFeatureLinesCanyon
-/// Discretization of the u-equation (3.4a).
-enum class Smoothing_discretization {
-  /// (3.8)/(3.10) as printed: z²Δu + 2z⟨∇z,∇u⟩ with the vertex gradients (3.5); non-symmetric matrix.
-  PAPER,
-  /// The finite-element weak form of div(z²∇u) with lumped mass: symmetric positive definite.
-  SYMMETRIC
-};
-
 namespace internal {
 
 struct Canyon_parameters
 {
-  // Δt = 0.002 with 10 iterations (the same pseudo-time as 20 of 0.001, half the solves): mean F1 on the
-  // quality benchmark equal on clean meshes and up to +.2 under noise (benchmark/README.md, "Iterations").
+  // Δt = 0.002 with 10 iterations: the pseudo-time of the paper's 20 × 0.001 with half the solves
+  // (benchmark/README.md, "Iterations").
   double alpha = 0.2, beta = 0.18, gamma = 0.5, epsilon = 0.5, time_step = 0.002;
   Smoothing_discretization discretization = Smoothing_discretization::PAPER;
 
@@ -172,8 +163,8 @@ private:
   double inverse(double a) const { return a > 0 ? 1. / a : 0.; }
 
   // x holds x^n; makes it the Krylov solver's starting guess for x^{n+1}: x^n + (x^n - x^{n-1}) after the
-  // first iteration (the solution moves smoothly in pseudo-time, so this cuts the Krylov iterations by
-  // about 15%), and stores x^n in `previous`.
+  // first iteration (the solution moves smoothly in pseudo-time, so this saves Krylov iterations), and
+  // stores x^n in `previous`.
   template <class M>
   void start_from_extrapolation(M& x, Eigen::MatrixXd& previous) const
   {

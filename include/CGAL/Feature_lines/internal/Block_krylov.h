@@ -14,6 +14,7 @@
 #include <Eigen/SparseCore>
 
 #include <CGAL/Feature_lines/internal/parallel.h>
+#include <CGAL/Feature_lines/internal/sorted_lower_bound.h>
 
 #include <algorithm>
 #include <array>
@@ -25,19 +26,7 @@ namespace CGAL {
 namespace Feature_lines {
 namespace internal {
 
-/// The first position in the sorted [begin, end) whose index is not below j (`std::lower_bound`), by
-/// counting on short ranges: the rows of a 1-ring pattern have about 7 entries, where bisection's
-/// mispredicted branches cost more than the comparisons.
-inline const int* sorted_lower_bound(const int* begin, const int* end, int j)
-{
-  if(end - begin > 32) return std::lower_bound(begin, end, j);
-  std::ptrdiff_t below = 0;
-  for(const int* it = begin; it != end; ++it) below += *it < j;
-  return begin + below;
-}
-
-/// True if every entry of `x` is finite; in parallel blocks (a sequential pass over u would cost 3% of
-/// an iteration at 600K vertices).
+/// True if every entry of `x` is finite; in parallel blocks.
 inline bool all_finite(const Eigen::Ref<const Eigen::MatrixXd>& x)
 {
   std::vector<char> finite(std::size_t(number_of_blocks(x.rows())), 1);

@@ -4,7 +4,7 @@
 // The discrete differential geometry of §3.3, computed once per mesh and shared by every
 // later stage: face areas |T|, face normals, hat-function gradients ∇φ, cotangent weights,
 // vertex areas A (1-ring sum) and A_M (mixed Voronoi), vertex normals, and the operators
-// (3.5) gradient, (3.6) Laplace–Beltrami, (.1) divergence, (3.7) mean curvature.
+// (3.5) gradient, (3.6) Laplace–Beltrami and (.1) divergence. The curvatures are in measures.h.
 
 #ifndef CGAL_FEATURE_LINES_INTERNAL_DISCRETE_GEOMETRY_H
 #define CGAL_FEATURE_LINES_INTERNAL_DISCRETE_GEOMETRY_H
@@ -13,8 +13,8 @@
 #include <CGAL/boost/graph/named_params_helper.h>
 #include <CGAL/boost/graph/iterator.h>
 #include <CGAL/Dynamic_property_map.h>
-#include <CGAL/Feature_lines/internal/Block_krylov.h>
 #include <CGAL/Feature_lines/internal/parallel.h>
+#include <CGAL/Feature_lines/internal/sorted_lower_bound.h>
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/Spatial_sort_traits_adapter_3.h>
 #include <CGAL/hilbert_sort.h>
@@ -84,8 +84,7 @@ struct Index_lists
 /// for meshes with removed elements. Coordinates are stored in double precision and can
 /// be normalized (`p' = scale * (p - center)`) so that results do not depend on units.
 /// Vertices are numbered along a Hilbert curve and faces by their first vertex: neighbours get
-/// near indices, which keeps the sparse products of the solvers in cache on large meshes
-/// (a third less time per iteration at 600K vertices; see benchmark/README.md).
+/// near indices, which keeps the sparse products of the solvers in cache on large meshes.
 template <class TriangleMesh>
 class Discrete_geometry
 {
@@ -140,7 +139,7 @@ public:
   std::vector<std::array<Index_lists::Index, 3> > faces; // 32-bit: half the memory of size_t
   std::vector<double> face_area;                 // |T|
   // ∇φ of the vertices at corners 0 and 1 of each face; corner 2's is -(∇φ_0 + ∇φ_1), as the three sum
-  // to 0 (`hat_gradient_of()`): a third less of the largest per-face array (29 MB at 1.2M faces).
+  // to 0 (`hat_gradient_of()`): a third less of the largest per-face array.
   std::vector<std::array<Vec3, 2> > hat_gradient;
   std::vector<char> face_is_degenerate;
   std::vector<double> ring_area;                 // A(v) = Σ_{T∋v} |T|, used by (3.5)
@@ -201,7 +200,7 @@ public:
   }
 
   /// The unit area-weighted normal of vertex `i` (0 where undefined), computed when asked: the
-  /// solver does not read normals, and storing them would add 14 MB at 600K vertices to its peak.
+  /// solver does not read normals, and storing them would add to its peak memory.
   Vec3 vertex_normal(std::size_t i) const
   {
     Vec3 n = Vec3::Zero();
@@ -274,42 +273,6 @@ public:
         d[faces[f][c]] -= face_area[f] * face_field[f].dot(hat_gradient_of(f, c));
     for(Eigen::Index i = 0; i < d.size(); ++i)
       d[i] = mixed_area[i] > 0 ? d[i] / mixed_area[i] : 0.;
-    return d;
-  }
-
-  /// (3.7): κ_H(v_i) = 1/A_M Σ_j (cot α_ij + cot β_ij)/4 (v_i - v_j)·n_i, in normalized units
-  /// (multiply by `scale` for input units). Positive on convex parts of a mesh with outward
-  /// normals; 0 where A_M = 0.
-  std::vector<double> mean_curvature() const
-  {
-    std::vector<double> h(number_of_vertices(), 0.);
-    const std::vector<Vec3> normal = vertex_normals();
-    for(int axis = 0; axis < 3; ++axis) {
-      Eigen::VectorXd x(number_of_vertices());
-      for(std::size_t i = 0; i < x.size(); ++i) x[i] = point(i)[axis];
-      const Eigen::VectorXd kx = stiffness * x; // Σ_j w_ij (x_i - x_j)
-      for(std::size_t i = 0; i < h.size(); ++i) h[i] += 0.5 * kx[i] * normal[i][axis];
-    }
-    for(std::size_t i = 0; i < h.size(); ++i) h[i] = mixed_area[i] > 0 ? h[i] / mixed_area[i] : 0.;
-    return h;
-  }
-
-  /// Angle defect (2π - Σθ inside, π - Σθ on the border) divided by A_M; 0 where A_M = 0.
-  std::vector<double> gaussian_curvature() const
-  {
-    std::vector<double> k(angle_defect());
-    for(std::size_t i = 0; i < k.size(); ++i) k[i] = mixed_area[i] > 0 ? k[i] / mixed_area[i] : 0.;
-    return k;
-  }
-
-  std::vector<double> angle_defect() const
-  {
-    std::vector<double> d(number_of_vertices());
-    for(std::size_t i = 0; i < d.size(); ++i) d[i] = vertex_is_border[i] ? CGAL_PI : 2 * CGAL_PI;
-    for(std::size_t f = 0; f < faces.size(); ++f) {
-      const std::array<double, 3> angle = corner_angles(f);
-      for(int c = 0; c < 3; ++c) d[faces[f][c]] -= angle[c];
-    }
     return d;
   }
 

@@ -16,6 +16,47 @@ namespace CGAL {
 namespace Feature_lines {
 namespace internal {
 
+/// (3.7): κ_H(v_i) = 1/A_M Σ_j (cot α_ij + cot β_ij)/4 (v_i - v_j)·n_i, in the normalized units of `g`
+/// (multiply by `g.scale` for input units). Positive on convex parts of a mesh with outward normals; 0
+/// where A_M = 0.
+template <class Geometry>
+std::vector<double> mean_curvature(const Geometry& g)
+{
+  const std::size_t n = g.number_of_vertices();
+  std::vector<double> h(n, 0.);
+  const std::vector<Vec3> normal = g.vertex_normals();
+  for(int axis = 0; axis < 3; ++axis) {
+    Eigen::VectorXd x(n);
+    for(std::size_t i = 0; i < n; ++i) x[Eigen::Index(i)] = g.point(i)[axis];
+    const Eigen::VectorXd kx = g.stiffness * x; // Σ_j w_ij (x_i - x_j)
+    for(std::size_t i = 0; i < n; ++i) h[i] += 0.5 * kx[Eigen::Index(i)] * normal[i][axis];
+  }
+  for(std::size_t i = 0; i < n; ++i) h[i] = g.mixed_area[i] > 0 ? h[i] / g.mixed_area[i] : 0.;
+  return h;
+}
+
+/// The angle defect of each vertex of `g`: 2π - Σθ inside, π - Σθ on the border.
+template <class Geometry>
+std::vector<double> angle_defect(const Geometry& g)
+{
+  std::vector<double> d(g.number_of_vertices());
+  for(std::size_t i = 0; i < d.size(); ++i) d[i] = g.vertex_is_border[i] ? CGAL_PI : 2 * CGAL_PI;
+  for(std::size_t f = 0; f < g.faces.size(); ++f) {
+    const std::array<double, 3> angle = g.corner_angles(f);
+    for(int c = 0; c < 3; ++c) d[g.faces[f][c]] -= angle[c];
+  }
+  return d;
+}
+
+/// The Gaussian curvature: the angle defect divided by A_M; 0 where A_M = 0.
+template <class Geometry>
+std::vector<double> gaussian_curvature(const Geometry& g)
+{
+  std::vector<double> k(angle_defect(g));
+  for(std::size_t i = 0; i < k.size(); ++i) k[i] = g.mixed_area[i] > 0 ? k[i] / g.mixed_area[i] : 0.;
+  return k;
+}
+
 /// n·v̂ with v̂ = (c - p)/|c - p| the unit view direction at each vertex, for a camera at `camera` (in
 /// input coordinates) and the given unit vertex normals; 0 where the camera sits on the vertex.
 template <class Geometry>
@@ -60,9 +101,8 @@ std::vector<Vec3> smoothed_vertex_normals(const Geometry& g, int passes)
   return n;
 }
 
-/// Averaging passes on the normals of `Measure::CONTOUR`: measured on the quality benchmark (sphere with
-/// vertex noise of 0.2 edge lengths: F1 .50 without, .96 with 6 passes; clean sphere and torus unchanged
-/// at τ = 1%).
+/// Averaging passes on the normals of `Measure::CONTOUR`, which keep vertex noise from breaking the
+/// contour into pieces; chosen on the quality benchmark (benchmark/README.md).
 constexpr int contour_normal_smoothing_passes = 6;
 
 /// (5.1) from the view alignment `a` = n·v̂: 1 where |a| < delta, 0 elsewhere.

@@ -6,28 +6,15 @@
 #ifndef CGAL_FEATURE_LINES_INTERNAL_PIPELINE_MEASURE_H
 #define CGAL_FEATURE_LINES_INTERNAL_PIPELINE_MEASURE_H
 
+#include <CGAL/Feature_lines/Measure.h>
 #include <CGAL/Feature_lines/canyon_function.h>
 #include <CGAL/Feature_lines/measure_functions.h>
 #include <CGAL/Feature_lines/named_parameters.h>
-#include <CGAL/Feature_lines/internal/refinement.h>
 
 #include <stdexcept>
 
 namespace CGAL {
 namespace Feature_lines {
-
-/// \ingroup PkgFeatureLinesMeasures
-/// The built-in measures u0 of `detect_feature_lines()` (§5.1).
-enum class Measure {
-  MEAN_CURVATURE,     ///< (3.7), the paper's default, for creases, ridges and valleys
-  GAUSSIAN_CURVATURE, ///< angle defect over mixed area
-  CONTOUR,            ///< the contour generator n·v̂ = 0 for `camera_position`: front-facing indicator (with a one-edge ramp)
-  VIEW_ALIGNMENT,     ///< n·v̂ (5.2) for `camera_position`: suggestive-like lines
-  LIGHTNESS,          ///< CIE L* of the `vertex_color_map`: colour edges
-  NORMALS,            ///< the unit vertex normals as a 3-channel measure (Ambrosio–Tortorelli on the normal field): creases, robust to noise
-  CONTOUR_BAND        ///< the paper's contour intensity (5.1) for `camera_position`: lines on the two borders of the band |n·v̂| < δ
-};
-
 namespace internal {
 
 struct Pipeline_measure
@@ -63,20 +50,17 @@ std::vector<double> lightness_from_parameters(const Geometry& g, const NP& np)
   }
 }
 
-// u0 on `g` (the geometry iterated on); `input` is the geometry of the user's mesh and `refinement`
-// (null if none) maps it to `g`. Measures read from user data are interpolated, geometric ones are
-// computed on `g` itself.
-template <class Geometry, class InputGeometry, class NP>
-Pipeline_measure pipeline_measure(const Geometry& g, const InputGeometry& input, const Refinement* refinement,
-                                  const NP& np, double unit)
+// u0 on the surface the canyon function is computed on (`Input_surface` or `Refined_surface`); `input`
+// is the geometry of the user's mesh. Measures read from user data are interpolated, geometric ones are
+// computed on the surface itself.
+template <class Surface, class InputGeometry, class NP>
+Pipeline_measure pipeline_measure(const Surface& surface, const InputGeometry& input, const NP& np, double unit)
 {
+  const auto& g = surface.geometry();
   const double h = unit > 0 ? unit : g.mean_edge_length; // the internal mean edge length
-  // The refined mesh numbers the input vertices first and `g` renumbers them spatially.
-  auto on_g = [&](const Eigen::MatrixXd& at_input) {
-    return refinement ? g.rows_from_mesh_order(refinement->interpolate(at_input)) : at_input;
-  };
+  auto on_g = [&](const Eigen::MatrixXd& at_input) -> Eigen::MatrixXd { return surface.to_fine(at_input); };
   // n·v̂ on the input's vertices (with its vertex normals smoothed by `passes` averaging passes),
-  // interpolated: the refined mesh's own normals are those of the flat input faces, which would make the
+  // interpolated: a refined mesh's own normals are those of the flat input faces, which would make the
   // zero set of n·v̂ follow the input's edges.
   auto view_alignment_on_g = [&](const char* measure, int passes) {
     const std::vector<double> a = view_alignment(input, camera_from_parameters(np, measure),
@@ -98,8 +82,8 @@ Pipeline_measure pipeline_measure(const Geometry& g, const InputGeometry& input,
     std::vector<double> v;
     double s = 1.;
     switch(m) {
-      case Measure::MEAN_CURVATURE: v = g.mean_curvature(); break;
-      case Measure::GAUSSIAN_CURVATURE: v = g.gaussian_curvature(); s = h; break;
+      case Measure::MEAN_CURVATURE: v = mean_curvature(g); break;
+      case Measure::GAUSSIAN_CURVATURE: v = gaussian_curvature(g); s = h; break;
       case Measure::CONTOUR: {
         contour_threshold(np, "detect_feature_lines"); // unused here, but a wrong value is still an error
         v = front_facing_ramp(g, view_alignment_on_g("contour", contour_normal_smoothing_passes));
@@ -127,20 +111,23 @@ Pipeline_measure pipeline_measure(const Geometry& g, const InputGeometry& input,
   }
 }
 
-// Writes z and u (unscaled) to the output maps of `np`, on the input mesh (geometry `input`);
-// `g` is the geometry iterated on, `refined` whether it is the refinement of `input`.
-template <class InputGeometry, class Geometry, class AT, class NP>
-void write_pipeline_outputs(const InputGeometry& input, const Geometry& g, bool refined, const AT& at, double scale,
-                            const NP& np)
+// Writes z and u (unscaled) of `at`, computed on `surface`, to the output maps of `np`, on the input mesh
+// (geometry `input`).
+template <class InputGeometry, class Surface, class AT, class NP>
+void write_pipeline_outputs(const InputGeometry& input, const Surface& surface, const AT& at, double scale, const NP& np)
 {
-  const Eigen::Index n = Eigen::Index(input.number_of_vertices());
-  auto on_input = [&](const Eigen::MatrixXd& at_g) -> Eigen::MatrixXd {
-    return refined ? Eigen::MatrixXd(g.rows_in_mesh_order(at_g).topRows(n)) : at_g; // input vertices come first
-  };
   if constexpr(!parameters::is_default_parameter<NP, internal_np::vertex_canyon_map_t>::value)
-    write_rows(input, on_input(at.canyon()), parameters::get_parameter(np, internal_np::vertex_canyon_map));
+    write_rows(input, surface.to_input(at.canyon()), parameters::get_parameter(np, internal_np::vertex_canyon_map));
   if constexpr(!parameters::is_default_parameter<NP, internal_np::vertex_smoothed_map_t>::value)
-    write_rows(input, on_input(at.smoothed() / scale), parameters::get_parameter(np, internal_np::vertex_smoothed_map));
+    write_rows(input, surface.to_input(at.smoothed() / scale), parameters::get_parameter(np, internal_np::vertex_smoothed_map));
+}
+
+/// Whether `np` asks for u or z in an output map.
+template <class NP>
+constexpr bool asks_for_canyon_outputs()
+{
+  return !parameters::is_default_parameter<NP, internal_np::vertex_canyon_map_t>::value ||
+         !parameters::is_default_parameter<NP, internal_np::vertex_smoothed_map_t>::value;
 }
 
 } // namespace internal

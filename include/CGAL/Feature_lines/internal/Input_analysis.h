@@ -1,0 +1,258 @@
+// Copyright (c) 2026 CGAL Feature Lines contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The one place where detect_feature_lines() decides how to process a mesh: its regime, decided from
+// named statistics of the input against the gates of `Regime_thresholds`, and the parameters that
+// follow from it. The user manual's "Architecture" section describes each regime.
+
+#ifndef CGAL_FEATURE_LINES_INTERNAL_INPUT_ANALYSIS_H
+#define CGAL_FEATURE_LINES_INTERNAL_INPUT_ANALYSIS_H
+
+#include <CGAL/Feature_lines/internal/Mesh_statistics.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <ostream>
+#include <vector>
+
+namespace CGAL {
+namespace Feature_lines {
+namespace internal {
+
+/// How a mesh is processed.
+enum class Regime {
+  FINE,              ///< valley lines of z on the input itself (fine enough, or refinement off or impossible)
+  REFINED,           ///< valley lines of z on the input refined by midpoint subdivision
+  CLEAN_COARSE,      ///< input edges of at least the crease angle: no noise, no canyon solve needed
+  NOISY_COARSE,      ///< input edges of at least the crease angle that lie in the canyon of z
+  NOISY_COARSE_THIN  ///< as NOISY_COARSE, and folding enough: thin triangles whose normals noise flips
+};
+
+inline const char* regime_name(Regime r)
+{
+  switch(r) {
+    case Regime::FINE: return "fine";
+    case Regime::REFINED: return "refined";
+    case Regime::CLEAN_COARSE: return "clean coarse";
+    case Regime::NOISY_COARSE: return "noisy coarse";
+    case Regime::NOISY_COARSE_THIN: return "noisy coarse, thin triangles";
+  }
+  return "";
+}
+
+/// Every gate of the regime and every parameter it derives, with its unit. Chosen on the quality
+/// benchmark (benchmark/README.md).
+struct Regime_thresholds
+{
+  // Refinement: midpoint subdivision until the mean edge is at most the `refinement` parameter times
+  // the bounding-box diagonal, without exceeding this many faces.
+  std::size_t max_refined_faces = 250000;
+  // On a refined mesh β is multiplied and u0 scaled, so that z reacts to the same jumps per input edge.
+  double refined_beta_factor = 4.;
+  double refined_measure_factor = 0.5;
+
+  // Clean input (`looks_clean`): a median dihedral angle below `clean_noise_floor_degrees`, or at least
+  // `clean_flat_share` of the interior edges below `flat_edge_degrees`, or less than
+  // `polyhedral_bent_share` of them in [`bent_edge_degrees`, `flipped_noise_floor_degrees`) (a regular
+  // polyhedron, all of whose edges are creases).
+  double clean_noise_floor_degrees = 8.;
+  double flat_edge_degrees = 1.;
+  double clean_flat_share = 0.15;      // fraction of the interior edges
+  double bent_edge_degrees = 5.;
+  double polyhedral_bent_share = 0.05; // fraction of the interior edges
+
+  // The crease angle of clean input (`histogram_gap_angle`), over 1° bins from `gap_floor_degrees` up.
+  double gap_floor_degrees = 10.;
+  std::size_t min_gap_degrees = 5;          // empty 1° bins a gap needs
+  std::size_t min_occupied_angles = 3;      // a bin is occupied from max(this, share × angles) angles on
+  double occupied_share = 0.005;            // fraction of the angles above the floor
+  double gap_position = 0.1;                // where in the gap the angle lies, 0 (its start) to 1 (its end)
+  double default_sharp_edge_angle_degrees = 30.; // where there is no gap, and on noisy coarse input
+
+  // Noisy coarse input: coarse (mean edge at least `coarse_mean_edge_fraction` of the bounding-box
+  // diagonal) with a noise floor of at least `flipped_noise_floor_degrees`; thin triangles (the first
+  // quartile of the face quality below `thin_face_quality`) add the fold test: an edge folds by at least
+  // min(`edge_fold_factor` × the median fold, `crease_fold_edges` mean edge lengths).
+  double coarse_mean_edge_fraction = 0.07;
+  double flipped_noise_floor_degrees = 30.;
+  double thin_face_quality = 0.5;           // 1: equilateral, 0: degenerate
+  double edge_fold_factor = 1.5;            // times the median fold of the input's edges
+  double crease_fold_edges = 0.6;           // in mean edge lengths of the input
+  double edge_canyon_z = 0.5;               // mean z inside an input edge below which it lies in the canyon
+};
+
+/// The statistics a regime was decided from; NaN where not needed (and so not computed).
+struct Input_statistics
+{
+  static constexpr double not_computed = std::numeric_limits<double>::quiet_NaN();
+  std::size_t vertices = 0, faces = 0;
+  double mean_edge_fraction = not_computed;    // mean edge length / bounding-box diagonal
+  int refinement_levels = 0;
+  double noise_floor_radians = not_computed;   // the median dihedral angle
+  double crease_angle_degrees = not_computed;  // of the lines on input edges
+  double face_quality_quartile = not_computed; // first quartile of the face quality
+  double median_fold = not_computed;           // in input units
+};
+
+/// What the user asked for that the regime depends on.
+struct Analysis_request
+{
+  double refinement = 0.01;      // the `refinement` parameter; 0: off
+  double sharp_edge_angle = -1.; // the `sharp_edge_angle` parameter in degrees: < 0 automatic, 0 off
+};
+
+/// The regime of an input, its statistics, and the parameters derived from them.
+struct Input_analysis
+{
+  Regime regime = Regime::FINE;
+  Input_statistics statistics;
+  double crease_angle_radians = 0.; // lines on input edges: their least dihedral angle
+  double min_fold = 0.;             // and their least fold, in input units (0: no fold test)
+  double beta_factor = 1.;          // applied to β
+  double measure_factor = 1.;       // applied to u0
+
+  bool refines() const { return regime != Regime::FINE; }
+  bool on_input_edges() const { return regime == Regime::CLEAN_COARSE || regime == Regime::NOISY_COARSE || regime == Regime::NOISY_COARSE_THIN; }
+  /// Whether the lines read z: all but those of clean coarse input, which has no noise to filter.
+  bool reads_canyon() const { return regime != Regime::CLEAN_COARSE; }
+  /// Whether the stages need the refined surface: to compute z on it, for the lines or for `outputs`
+  /// (whether u or z is asked for). The lines of clean coarse input are on its own edges.
+  bool needs_refined_surface(bool outputs) const { return refines() && (reads_canyon() || outputs); }
+};
+
+/// Number of midpoint subdivisions that bring the mean edge length to at most `relative_edge_length`
+/// times the bounding-box diagonal, without exceeding `max_faces` faces.
+template <class Geometry>
+int refinement_levels(const Geometry& g, double relative_edge_length, std::size_t max_faces)
+{
+  if(!(relative_edge_length > 0) || g.bbox_diagonal <= 0) return 0;
+  int levels = 0;
+  double edge = g.mean_edge_length;
+  std::size_t faces = g.number_of_faces();
+  while(edge > relative_edge_length * g.bbox_diagonal && 4 * faces <= max_faces) {
+    edge *= 0.5;
+    faces *= 4;
+    ++levels;
+  }
+  return levels;
+}
+
+/// Whether dihedral angles (degrees) with this median look noise-free (see `Regime_thresholds`).
+inline bool looks_clean(const std::vector<double>& angles, double median_degrees,
+                        const Regime_thresholds& th = Regime_thresholds())
+{
+  if(median_degrees < th.clean_noise_floor_degrees || angles.empty()) return true;
+  const auto flat = std::count_if(angles.begin(), angles.end(), [&](double a) { return a < th.flat_edge_degrees; });
+  const auto bent = std::count_if(angles.begin(), angles.end(),
+                                  [&](double a) { return a >= th.bent_edge_degrees && a < th.flipped_noise_floor_degrees; });
+  const double n = double(angles.size());
+  return double(flat) >= th.clean_flat_share * n || double(bent) < th.polyhedral_bent_share * n;
+}
+
+/// The crease angle of a clean mesh, in degrees: on a CAD tessellation the edges of flat and smoothly
+/// curved parts and the creases make separate clusters of dihedral angles. Of the stretches of
+/// unoccupied 1° bins below an occupied one, the gap is the one with the most empty bins, and the angle
+/// lies `gap_position` of the way up it (the few angles inside a gap are creases that fade out).
+/// `fallback` where no stretch has `min_gap_degrees` empty bins.
+inline double histogram_gap_angle(const std::vector<double>& angles, double fallback,
+                                  const Regime_thresholds& th = Regime_thresholds())
+{
+  std::vector<std::size_t> bin(std::size_t(180. - th.gap_floor_degrees) + 1, 0);
+  std::size_t above = 0;
+  for(double a : angles)
+    if(a >= th.gap_floor_degrees) {
+      ++bin[(std::min)(bin.size() - 1, std::size_t(a - th.gap_floor_degrees))];
+      ++above;
+    }
+  const std::size_t occupied = (std::max)(th.min_occupied_angles, std::size_t(std::ceil(th.occupied_share * double(above))));
+  double start = th.gap_floor_degrees, angle = fallback;
+  std::size_t empty = 0, most_empty = 0;
+  for(std::size_t b = 0; b < bin.size(); ++b) {
+    if(bin[b] < occupied) {
+      empty += bin[b] == 0;
+      continue;
+    }
+    const double end = th.gap_floor_degrees + double(b);
+    if(empty >= th.min_gap_degrees && empty > most_empty) {
+      most_empty = empty;
+      angle = start + th.gap_position * (end - start);
+    }
+    start = end + 1.;
+    empty = 0;
+  }
+  return angle;
+}
+
+/// The regime of the input of geometry `statistics.geometry()`, assuming that it can be refined (see
+/// `without_refinement()`).
+template <class Geometry>
+Input_analysis analyze_input(const Mesh_statistics<Geometry>& statistics, const Analysis_request& request,
+                             const Regime_thresholds& th = Regime_thresholds())
+{
+  const Geometry& g = statistics.geometry();
+  constexpr double degree = CGAL_PI / 180.;
+  Input_analysis a;
+  Input_statistics& s = a.statistics;
+  s.vertices = g.number_of_vertices();
+  s.faces = g.number_of_faces();
+  s.mean_edge_fraction = g.bbox_diagonal > 0 ? g.mean_edge_length / g.bbox_diagonal : Input_statistics::not_computed;
+  s.refinement_levels = refinement_levels(g, request.refinement, th.max_refined_faces);
+  if(s.refinement_levels == 0) return a;
+  a.regime = Regime::REFINED;
+  a.beta_factor = th.refined_beta_factor;
+  a.measure_factor = th.refined_measure_factor;
+  if(request.sharp_edge_angle == 0) return a;
+
+  const bool automatic = request.sharp_edge_angle < 0;
+  const double angle_degrees = automatic ? th.default_sharp_edge_angle_degrees : request.sharp_edge_angle;
+  s.noise_floor_radians = statistics.median_dihedral_angle_radians();
+  const std::vector<double>& angles = statistics.interior_dihedral_angles_degrees();
+  if(looks_clean(angles, s.noise_floor_radians / degree, th)) {
+    a.regime = Regime::CLEAN_COARSE;
+    s.crease_angle_degrees = automatic ? histogram_gap_angle(angles, angle_degrees, th) : angle_degrees;
+  } else if(s.noise_floor_radians >= th.flipped_noise_floor_degrees * degree &&
+            g.mean_edge_length >= th.coarse_mean_edge_fraction * g.bbox_diagonal) {
+    s.crease_angle_degrees = angle_degrees;
+    s.face_quality_quartile = statistics.first_quartile_face_quality();
+    if(s.face_quality_quartile >= th.thin_face_quality) a.regime = Regime::NOISY_COARSE;
+    else {
+      a.regime = Regime::NOISY_COARSE_THIN;
+      s.median_fold = statistics.median_edge_fold();
+      a.min_fold = (std::min)(th.edge_fold_factor * s.median_fold, th.crease_fold_edges * g.mean_edge_length);
+    }
+  }
+  a.crease_angle_radians = std::isnan(s.crease_angle_degrees) ? 0. : s.crease_angle_degrees * degree;
+  return a;
+}
+
+/// The analysis of an input that cannot be refined (its faces do not make a manifold surface): FINE,
+/// except CLEAN_COARSE, whose lines are on the input's edges and need no refinement.
+inline Input_analysis without_refinement(const Input_analysis& a)
+{
+  Input_analysis b = a.regime == Regime::CLEAN_COARSE ? a : Input_analysis();
+  b.statistics = a.statistics;
+  b.beta_factor = b.measure_factor = 1.;
+  if(b.regime == Regime::FINE) b.statistics.refinement_levels = 0;
+  return b;
+}
+
+/// One line: the regime and the statistics that chose it.
+inline std::ostream& operator<<(std::ostream& os, const Input_analysis& a)
+{
+  const Input_statistics& s = a.statistics;
+  os << "regime " << regime_name(a.regime) << " (" << s.vertices << " vertices, mean edge "
+     << s.mean_edge_fraction << " x diagonal, " << s.refinement_levels << " refinements";
+  if(!std::isnan(s.noise_floor_radians)) os << ", noise floor " << s.noise_floor_radians * 180. / CGAL_PI << " deg";
+  if(!std::isnan(s.crease_angle_degrees)) os << ", crease angle " << s.crease_angle_degrees << " deg";
+  if(!std::isnan(s.face_quality_quartile)) os << ", face quality quartile " << s.face_quality_quartile;
+  if(!std::isnan(s.median_fold)) os << ", median fold " << s.median_fold << ", least fold " << a.min_fold;
+  return os << ")";
+}
+
+} // namespace internal
+} // namespace Feature_lines
+} // namespace CGAL
+
+#endif // CGAL_FEATURE_LINES_INTERNAL_INPUT_ANALYSIS_H

@@ -1,0 +1,192 @@
+// The input analysis (Input_analysis.h) on constructed meshes whose regime is known, and the
+// transfers of the refined surface (Refined_surface.h) on functions whose values are known.
+#include <CGAL/Feature_lines/internal/Input_analysis.h>
+#include <CGAL/Feature_lines/internal/Refined_surface.h>
+#include <CGAL/Feature_lines/internal/input_edge_lines.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/generators.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "quality_metrics.h"
+#include "test_meshes.h"
+
+namespace FL = CGAL::Feature_lines;
+namespace I = FL::internal;
+typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
+typedef CGAL::Surface_mesh<K::Point_3> Mesh;
+typedef I::Discrete_geometry<Mesh> Geometry;
+
+namespace {
+
+I::Input_analysis analyze(const Mesh& m, const I::Analysis_request& request = {})
+{
+  const Geometry g(m, get(CGAL::vertex_point, m));
+  return I::analyze_input(I::Mesh_statistics<Geometry>(g), request);
+}
+
+Mesh cube()
+{
+  typedef K::Point_3 P;
+  Mesh m;
+  CGAL::make_hexahedron(P(0, 0, 0), P(1, 0, 0), P(1, 1, 0), P(0, 1, 0), P(0, 1, 1), P(0, 0, 1), P(1, 0, 1), P(1, 1, 1), m);
+  CGAL::Polygon_mesh_processing::triangulate_faces(m);
+  return m;
+}
+
+Mesh noisy(Mesh m, double sigma, unsigned seed = 1)
+{
+  quality::add_gaussian_noise(m, sigma, seed);
+  return m;
+}
+
+// A closed prism of n sides and height h whose sides are single quads split in two: the long thin
+// triangles of a CAD tessellation (STL export of a cylinder).
+Mesh thin_prism(std::size_t n, double h)
+{
+  test_meshes::Soup s;
+  for(std::size_t k = 0; k < 2; ++k)
+    for(std::size_t i = 0; i < n; ++i) {
+      const double u = 2 * M_PI * double(i) / double(n);
+      s.points.push_back({std::cos(u), std::sin(u), h * double(k)});
+    }
+  s.points.push_back({0., 0., 0.});
+  s.points.push_back({0., 0., h});
+  const std::size_t bottom = 2 * n, top = 2 * n + 1;
+  for(std::size_t i = 0; i < n; ++i) {
+    const std::size_t j = (i + 1) % n;
+    s.triangles.push_back({i, j, n + j});
+    s.triangles.push_back({i, n + j, n + i});
+    s.triangles.push_back({bottom, j, i});
+    s.triangles.push_back({top, n + i, n + j});
+  }
+  return test_meshes::to_mesh<Mesh>(s);
+}
+
+} // namespace
+
+TEST(InputAnalysis, FineMeshIsNotRefined)
+{
+  const Mesh sphere = test_meshes::to_mesh<Mesh>(test_meshes::icosphere(5)); // mean edge ~1% of the diagonal
+  const I::Input_analysis a = analyze(sphere, {0.02, -1.});
+  EXPECT_EQ(a.regime, I::Regime::FINE);
+  EXPECT_EQ(a.statistics.refinement_levels, 0);
+  EXPECT_LE(a.statistics.mean_edge_fraction, 0.02);
+  EXPECT_TRUE(std::isnan(a.statistics.noise_floor_radians)); // not needed, not computed
+  EXPECT_EQ(a.beta_factor, 1.);
+  EXPECT_EQ(a.measure_factor, 1.);
+  EXPECT_TRUE(a.reads_canyon());
+  // A finer target refines the same sphere; refinement 0 keeps even a coarse mesh as it is.
+  const I::Input_analysis finer = analyze(sphere, {0.005, -1.});
+  EXPECT_NE(finer.regime, I::Regime::FINE);
+  EXPECT_GE(finer.statistics.refinement_levels, 1);
+  EXPECT_EQ(analyze(cube(), {0., -1.}).regime, I::Regime::FINE);
+}
+
+TEST(InputAnalysis, CleanCubeIsCleanCoarseWithItsCreaseAngleInTheGap)
+{
+  const I::Input_analysis a = analyze(cube());
+  EXPECT_EQ(a.regime, I::Regime::CLEAN_COARSE);
+  EXPECT_GT(a.statistics.refinement_levels, 0);
+  EXPECT_FALSE(a.reads_canyon());
+  EXPECT_TRUE(a.on_input_edges());
+  // Its angles are 0 (face diagonals) and 90 (creases): the crease angle lies between them.
+  EXPECT_GT(a.statistics.crease_angle_degrees, 10.);
+  EXPECT_LT(a.statistics.crease_angle_degrees, 90.);
+  EXPECT_NEAR(a.crease_angle_radians, a.statistics.crease_angle_degrees * CGAL_PI / 180., 1e-15);
+  // An explicit angle is used as it is; 0 traces valley lines on the refined mesh.
+  EXPECT_EQ(analyze(cube(), {0.01, 45.}).statistics.crease_angle_degrees, 45.);
+  const I::Input_analysis valleys = analyze(cube(), {0.01, 0.});
+  EXPECT_EQ(valleys.regime, I::Regime::REFINED);
+  EXPECT_EQ(valleys.beta_factor, I::Regime_thresholds().refined_beta_factor);
+}
+
+TEST(InputAnalysis, NoisyThinTrianglesAreNoisyCoarseWithAFoldTest)
+{
+  const Mesh clean = thin_prism(48, 2.);
+  EXPECT_EQ(analyze(clean).regime, I::Regime::CLEAN_COARSE);
+  const I::Input_analysis a = analyze(noisy(clean, 0.2));
+  ASSERT_EQ(a.regime, I::Regime::NOISY_COARSE_THIN) << a;
+  EXPECT_GE(a.statistics.noise_floor_radians, I::Regime_thresholds().flipped_noise_floor_degrees * CGAL_PI / 180.);
+  EXPECT_LT(a.statistics.face_quality_quartile, I::Regime_thresholds().thin_face_quality);
+  EXPECT_GT(a.min_fold, 0.);
+  EXPECT_LE(a.min_fold, I::Regime_thresholds().edge_fold_factor * a.statistics.median_fold);
+  EXPECT_TRUE(a.reads_canyon());
+  EXPECT_TRUE(a.on_input_edges());
+}
+
+TEST(InputAnalysis, NoisyWellShapedCoarseMeshHasNoFoldTest)
+{
+  Mesh icosahedron;
+  CGAL::make_icosahedron(icosahedron, K::Point_3(0, 0, 0), 1.);
+  EXPECT_EQ(analyze(icosahedron).regime, I::Regime::CLEAN_COARSE); // every edge a crease of 41.8°
+  const I::Input_analysis a = analyze(noisy(icosahedron, 0.2));
+  ASSERT_EQ(a.regime, I::Regime::NOISY_COARSE) << a;
+  EXPECT_GE(a.statistics.face_quality_quartile, I::Regime_thresholds().thin_face_quality);
+  EXPECT_EQ(a.min_fold, 0.);
+  EXPECT_EQ(a.statistics.crease_angle_degrees, I::Regime_thresholds().default_sharp_edge_angle_degrees);
+}
+
+TEST(InputAnalysis, MildlyNoisyModeratelyCoarseSphereIsRefined)
+{
+  // A level-3 icosphere: mean edge ~4% of the diagonal (not coarse enough for the fold path); under
+  // noise of 0.2 mean edges its dihedral angles spread over [5°, 30°) with hardly any flat edge: not clean.
+  const I::Input_analysis a = analyze(noisy(test_meshes::to_mesh<Mesh>(test_meshes::icosphere(3)), 0.2));
+  EXPECT_EQ(a.regime, I::Regime::REFINED) << a;
+  EXPECT_LT(a.statistics.mean_edge_fraction, I::Regime_thresholds().coarse_mean_edge_fraction);
+  EXPECT_FALSE(a.on_input_edges());
+}
+
+TEST(InputAnalysis, WithoutRefinementIsFineExceptCleanCoarse)
+{
+  const I::Input_analysis a = I::without_refinement(analyze(cube(), {0.01, 0.})); // refined valley lines
+  EXPECT_EQ(a.regime, I::Regime::FINE);
+  EXPECT_EQ(a.statistics.refinement_levels, 0);
+  EXPECT_EQ(a.beta_factor, 1.);
+  EXPECT_TRUE(a.reads_canyon());
+  const I::Input_analysis clean = I::without_refinement(analyze(cube())); // its lines are its own edges
+  EXPECT_EQ(clean.regime, I::Regime::CLEAN_COARSE);
+  EXPECT_EQ(clean.crease_angle_radians, analyze(cube()).crease_angle_radians);
+  EXPECT_EQ(clean.beta_factor, 1.); // z, if asked for, is computed on the input
+  EXPECT_EQ(clean.measure_factor, 1.);
+}
+
+TEST(RefinedSurface, TransfersLinearFunctionsExactlyBothWays)
+{
+  const Mesh m = cube();
+  const Geometry g(m, get(CGAL::vertex_point, m));
+  const int levels = 2;
+  const auto fine = I::refine_surface(g, levels, 0.);
+  ASSERT_TRUE(fine);
+  const auto& fg = fine->geometry();
+  EXPECT_EQ(fg.number_of_faces(), g.number_of_faces() * 16);
+  auto f = [](const I::Vec3& p) { return 1. + 2. * p.x() - 3. * p.y() + 0.5 * p.z(); };
+  Eigen::MatrixXd at_input(Eigen::Index(g.number_of_vertices()), 1);
+  for(std::size_t i = 0; i < g.number_of_vertices(); ++i) at_input(Eigen::Index(i), 0) = f(g.input_points[i]);
+  const Eigen::MatrixXd at_fine = fine->to_fine(at_input);
+  ASSERT_EQ(std::size_t(at_fine.rows()), fg.number_of_vertices());
+  for(std::size_t i = 0; i < fg.number_of_vertices(); ++i) EXPECT_NEAR(at_fine(Eigen::Index(i), 0), f(fg.input_points[i]), 1e-12);
+  EXPECT_EQ(fine->to_input(at_fine), at_input); // the input vertices are kept
+  // Inside each input edge lie 2^levels - 1 refined vertices, symmetric about its midpoint.
+  std::vector<double> values(at_fine.data(), at_fine.data() + at_fine.size());
+  const auto means = fine->mean_inside_input_edges(values);
+  EXPECT_EQ(means.size(), std::size_t(num_edges(m)));
+  for(const auto& e : means) {
+    const I::Vec3 mid = 0.5 * (g.input_points[std::size_t(e.first.first)] + g.input_points[std::size_t(e.first.second)]);
+    EXPECT_NEAR(e.second, f(mid), 1e-12);
+  }
+  // Clean coarse input takes its edges without refining: the same edges, and the refined mean edge length.
+  const I::Input_edge_samples without = I::input_edges_without_canyon(g, levels);
+  ASSERT_EQ(without.edge_z.size(), means.size());
+  for(auto a = without.edge_z.begin(), b = means.begin(); a != without.edge_z.end(); ++a, ++b) EXPECT_EQ(a->first, b->first);
+  EXPECT_NEAR(without.h, fg.mean_edge_length, 1e-12 * fg.mean_edge_length);
+  std::size_t inside_edges = 0;
+  for(const auto& s : fine->support()) inside_edges += s.first >= 0 && s.first != s.second;
+  EXPECT_EQ(inside_edges, std::size_t(num_edges(m)) * ((1u << levels) - 1));
+}
