@@ -1,0 +1,120 @@
+// Copyright (c) 2026 CGAL Feature Lines contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The contrast filter: a line is kept where the normal jump across it stands out of the noise floor
+// of the mesh (its median dihedral angle).
+
+#ifndef CGAL_FEATURE_LINES_INTERNAL_CONTRAST_FILTER_H
+#define CGAL_FEATURE_LINES_INTERNAL_CONTRAST_FILTER_H
+
+#include <CGAL/Feature_lines/internal/Discrete_geometry.h>
+#include <CGAL/Feature_lines/internal/dihedral_angles.h>
+#include <CGAL/Feature_lines/internal/valley_graph.h>
+#include <CGAL/Feature_lines/internal/valley_roi.h>
+#include <CGAL/Feature_lines/internal/valley_tuning.h>
+
+#include <CGAL/number_type_config.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <vector>
+
+namespace CGAL {
+namespace Feature_lines {
+namespace internal {
+
+// The work space of normal_jump_radians, kept from one disc to the next.
+struct Disc_walk
+{
+  std::vector<std::size_t> stamp, front, ring;
+  std::size_t tag = 0;
+  std::vector<Vec3> normal; // the vertex normals, computed once: the discs overlap
+};
+
+// Angle in radians between the mean normals (weighted by vertex area) of the vertices within distance
+// r of vertex i on either side of the plane through i normal to the tangent `across` (vertices closer
+// than `contrast_band_fraction` × r to it are left out); 0 if a side is empty. Averaging over a disc,
+// not one edge, keeps the slivers of CAD meshes, whose normals noise flips, from counting.
+template <class Geometry>
+double normal_jump_radians(const Geometry& g, std::size_t i, const Vec3& across, double r, Disc_walk& w)
+{
+  Vec3 side[2] = {Vec3::Zero(), Vec3::Zero()};
+  w.front.assign(1, i);
+  w.stamp[i] = ++w.tag;
+  for(std::size_t k = 0; k < w.front.size(); ++k) {
+    const std::size_t v = w.front[k];
+    const double s = (g.point(v) - g.point(i)).dot(across);
+    if(std::abs(s) > r * Valley_tuning::contrast_band_fraction) side[s > 0] += g.ring_area[v] * w.normal[v];
+    one_ring(g, v, w.ring);
+    for(std::size_t j : w.ring)
+      if(w.stamp[j] != w.tag && (g.point(j) - g.point(i)).squaredNorm() <= r * r) { w.stamp[j] = w.tag; w.front.push_back(j); }
+  }
+  if(side[0].squaredNorm() == 0. || side[1].squaredNorm() == 0.) return 0.;
+  return std::acos((std::max)(-1., (std::min)(1., side[0].normalized().dot(side[1].normalized()))));
+}
+
+// Contrast of chain c in radians: the `contrast_percentile` of the normal jump across it at its vertex
+// nodes (a high quantile: the jump dips at the corners and ends of a true crease); infinite if none is measured.
+template <class Geometry>
+double line_contrast_radians(const Geometry& g, const Valley_graph& vg, const std::vector<std::size_t>& c, double r, Disc_walk& w)
+{
+  std::vector<double> jumps;
+  for(std::size_t k = 0; k < c.size(); ++k) {
+    const Valley_graph::Node& a = vg.nodes[c[k]];
+    if(a.support_size != 1) continue;
+    const std::size_t i = a.support[0];
+    const Vec3 tangent = vg.nodes[c[(std::min)(k + 1, c.size() - 1)]].point - vg.nodes[c[k > 0 ? k - 1 : 0]].point;
+    const Vec3 across = w.normal[i].cross(tangent);
+    if(across.squaredNorm() > 0.) jumps.push_back(normal_jump_radians(g, i, across.normalized(), r, w));
+  }
+  if(jumps.empty()) return std::numeric_limits<double>::infinity();
+  const std::size_t q = (std::min)(jumps.size() - 1, jumps.size() * std::size_t(Valley_tuning::contrast_percentile) / 100);
+  std::nth_element(jumps.begin(), jumps.begin() + std::ptrdiff_t(q), jumps.end());
+  return jumps[q];
+}
+
+// The least normal jump a line needs to be kept, in radians: k = `contrast_threshold` times the noise
+// floor, at most `max_contrast_degrees` (a crease that sharp is kept whatever the noise); 0, no filter,
+// where k is 0 or the floor is below `contrast_noise_floor_degrees` (a clean mesh: its weak lines are
+// real). `noise_floor_radians` < 0: the median dihedral angle of g.
+template <class Geometry>
+double min_contrast_radians(const Geometry& g, double contrast_threshold, double noise_floor_radians)
+{
+  if(!(contrast_threshold > 0)) return 0.;
+  const double floor_radians = noise_floor_radians >= 0 ? noise_floor_radians : median_dihedral_angle(g);
+  if(!(floor_radians >= Valley_tuning::contrast_noise_floor_degrees * CGAL_PI / 180.)) return 0.;
+  return (std::min)(Valley_tuning::max_contrast_degrees * CGAL_PI / 180., contrast_threshold * floor_radians);
+}
+
+// Whether a chain of `vg` passes the contrast filter; every chain does where the minimum is 0.
+// `h`: the mean edge length in g.point() units.
+template <class Geometry>
+struct Contrast_filter
+{
+  const Geometry& g;
+  const Valley_graph& vg;
+  double min_radians;
+  double radius; // of the discs, in g.point() units
+  mutable Disc_walk walk;
+
+  Contrast_filter(const Geometry& g, const Valley_graph& vg, double min_radians, double h)
+    : g(g), vg(vg), min_radians(min_radians), radius(Valley_tuning::contrast_radius_edges * h)
+  {
+    if(min_radians > 0) {
+      walk.stamp.assign(g.number_of_vertices(), 0);
+      walk.normal = g.vertex_normals();
+    }
+  }
+  bool operator()(const std::vector<std::size_t>& c) const
+  {
+    return min_radians <= 0 || line_contrast_radians(g, vg, c, radius, walk) >= min_radians;
+  }
+};
+
+} // namespace internal
+} // namespace Feature_lines
+} // namespace CGAL
+
+#endif // CGAL_FEATURE_LINES_INTERNAL_CONTRAST_FILTER_H

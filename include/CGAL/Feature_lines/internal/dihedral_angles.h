@@ -1,0 +1,77 @@
+// Copyright (c) 2026 CGAL Feature Lines contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Dihedral angles of mesh edges and their median over the mesh, the noise floor.
+
+#ifndef CGAL_FEATURE_LINES_INTERNAL_DIHEDRAL_ANGLES_H
+#define CGAL_FEATURE_LINES_INTERNAL_DIHEDRAL_ANGLES_H
+
+#include <CGAL/Feature_lines/internal/parallel.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <vector>
+
+namespace CGAL {
+namespace Feature_lines {
+namespace internal {
+
+// The faces of edge (i, j), into `face`: returns their number if at most 2, else 3.
+template <class Geometry>
+int edge_faces(const Geometry& g, std::size_t i, std::size_t j, std::size_t (&face)[2])
+{
+  int k = 0;
+  for(std::size_t f : g.vertex_faces[i]) {
+    const auto& c = g.faces[f];
+    if(c[0] != j && c[1] != j && c[2] != j) continue;
+    if(k == 2) return 3;
+    face[k++] = f;
+  }
+  return k;
+}
+
+// Cosine of the dihedral angle of mesh edge (i, j), in [-1, 1] (1: flat); 1 on a border or non-manifold edge.
+template <class Geometry>
+double edge_dihedral_cosine(const Geometry& g, std::size_t i, std::size_t j)
+{
+  std::size_t face[2];
+  if(edge_faces(g, i, j, face) != 2) return 1.;
+  return (std::max)(-1., (std::min)(1., g.face_normal(face[0]).dot(g.face_normal(face[1]))));
+}
+
+// Unsigned dihedral angle of mesh edge (i, j) in radians (0: flat); 0 on a border or non-manifold edge.
+template <class Geometry>
+double edge_dihedral_angle(const Geometry& g, std::size_t i, std::size_t j)
+{
+  return std::acos(edge_dihedral_cosine(g, i, j));
+}
+
+// The noise floor: the median dihedral angle over the edges of g (about 0 on a clean CAD mesh, whose
+// flat parts dominate; tens of degrees under vertex noise). The arc cosine decreases, so the median
+// angle is that of the median cosine: one arc cosine, not one per edge. The cosines are computed in
+// parallel, each edge from the face where it runs from its lower to its higher index.
+template <class Geometry>
+double median_dihedral_angle(const Geometry& g)
+{
+  const std::size_t nf = g.faces.size();
+  std::vector<double> c(3 * nf);
+  parallel_for_each_index(std::ptrdiff_t(nf), [&](std::ptrdiff_t fi) {
+    const auto& t = g.faces[std::size_t(fi)];
+    for(int k = 0; k < 3; ++k)
+      c[3 * std::size_t(fi) + std::size_t(k)] = t[k] < t[(k + 1) % 3] ? edge_dihedral_cosine(g, t[k], t[(k + 1) % 3])
+                                                                       : std::numeric_limits<double>::quiet_NaN();
+  });
+  c.erase(std::remove_if(c.begin(), c.end(), [](double x) { return std::isnan(x); }), c.end());
+  if(c.empty()) return 0.;
+  const std::size_t m = c.size() - 1 - c.size() / 2; // the (size / 2)-th smallest angle's cosine, from below
+  std::nth_element(c.begin(), c.begin() + std::ptrdiff_t(m), c.end());
+  return std::acos(c[m]);
+}
+
+} // namespace internal
+} // namespace Feature_lines
+} // namespace CGAL
+
+#endif // CGAL_FEATURE_LINES_INTERNAL_DIHEDRAL_ANGLES_H

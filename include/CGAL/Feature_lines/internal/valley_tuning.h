@@ -1,0 +1,74 @@
+// Copyright (c) 2026 CGAL Feature Lines contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The tuned constants of the valley extraction (§4 of the paper), each named with its unit, in one place.
+
+#ifndef CGAL_FEATURE_LINES_INTERNAL_VALLEY_TUNING_H
+#define CGAL_FEATURE_LINES_INTERNAL_VALLEY_TUNING_H
+
+namespace CGAL {
+namespace Feature_lines {
+namespace internal {
+
+// Lengths are in mean edge lengths h ("_edges"); z is the canyon function, without unit.
+struct Valley_tuning
+{
+  // ---- quadratic fit (4.1)-(4.2), valley_fit.h
+  // Relative pivot threshold of the QR factorization of the fit's least-squares system.
+  static constexpr double fit_relative_rank_tolerance = 1e-8;
+  // λ1 (z per squared mean edge length) at or below which z has no valley across the vertex.
+  static constexpr double min_lambda1_per_edge2 = 1e-6;
+  // A fixed generic unit direction that orients ẽ1 the same way at neighbouring vertices.
+  static constexpr double e1_reference_direction[3] = {0.8017837, 0.5345225, 0.2672612};
+
+  // ---- vertex tracing, valley_tracing.h
+  // Values of z closer than this are tied.
+  static constexpr double z_tie = 1e-9;
+  // The Hessian of the fit says which way is across where (λ1 - λ2) > this × (|λ1| + |λ2|).
+  static constexpr double min_anisotropy_ratio = 0.3;
+  // An edge runs along the valley where |cos(edge, ẽ1)| is below this (more than about 26° away from ẽ1).
+  static constexpr double max_across_cosine = 0.9;
+
+  // ---- graph repair, valley_graph_repair.h
+  // Cycles of at most this many segments are broken (the ladder of a band two vertices wide).
+  static constexpr int ladder_cycle_segments = 5;
+  // Rings searched around a free end beyond the ceiling of the gap (in mean edge lengths) bridged.
+  static constexpr int bridge_extra_rings = 1;
+  // A bridge within one line only closes a loop: its ends must have no other path of at most this
+  // many segments per searched ring (one more ring counted).
+  static constexpr int loop_detour_segments_per_ring = 4;
+  // A bridge continues a line within this cosine of its end direction (60°).
+  static constexpr double bridge_cone_cosine = 0.5;
+  // A bridge passing closer than this to a node of another line goes through it.
+  static constexpr double bridge_crossing_distance_edges = 0.75;
+  // ... where that node projects inside the bridge, between these fractions of its length.
+  static constexpr double bridge_crossing_min_fraction = 0.1;
+  static constexpr double bridge_crossing_max_fraction = 0.9;
+  // Rounds of spur pruning (each removes one prong per junction).
+  static constexpr int spur_pruning_passes = 8;
+
+  // ---- corner split, corner_split.h
+  // A line is split where it turns by more than this, measured over both chord lengths below.
+  static constexpr double corner_angle_degrees = 70.;
+  static constexpr double corner_chord_edges = 4.;
+  static constexpr double corner_wide_chord_edges = 8.;
+
+  // ---- contrast filter, contrast_filter.h
+  // Radius of the discs on either side of a line whose mean normals are compared.
+  static constexpr double contrast_radius_edges = 4.;
+  // Vertices closer to the plane across the line than this fraction of the radius belong to neither side.
+  static constexpr double contrast_band_fraction = 0.125;
+  // The contrast of a line is this percentile of the normal jump along it.
+  static constexpr int contrast_percentile = 75;
+  // A line whose normal jump reaches this is kept, whatever the noise.
+  static constexpr double max_contrast_degrees = 45.;
+  // Regime rule: the filter acts only where the noise floor (median dihedral angle) reaches this;
+  // below it the mesh is clean and its weak lines are real.
+  static constexpr double contrast_noise_floor_degrees = 10.;
+};
+
+} // namespace internal
+} // namespace Feature_lines
+} // namespace CGAL
+
+#endif // CGAL_FEATURE_LINES_INTERNAL_VALLEY_TUNING_H
