@@ -232,14 +232,11 @@ public:
              const K::Point_3& up, FL::IO::Svg_mesh_style style, const std::string& input)
   {
     if(m_path.empty()) return;
-    FL::IO::Svg_options options;
-    options.camera = {{camera.x(), camera.y(), camera.z()}};
-    options.up = {{up.x(), up.y(), up.z()}};
-    options.mesh_style = style;
-    options.title = "feature lines of " + input.substr(input.find_last_of("/\\") + 1);
+    const auto options = FL::parameters::camera_position(camera).up_direction(up).mesh_style(style).title(
+        "feature lines of " + input.substr(input.find_last_of("/\\") + 1));
     // A mesh with vertex colours (PLY, COFF) is drawn in its colours.
     const auto colours = mesh.property_map<Vertex, CGAL::IO::Color>("v:color");
-    const bool ok = colours.second ? FL::IO::write_svg(m_os, mesh, lines, options, colours.first)
+    const bool ok = colours.second ? FL::IO::write_svg(m_os, mesh, lines, options.vertex_color_map(colours.first))
                                    : FL::IO::write_svg(m_os, mesh, lines, options);
     m_os.close();
     if(!ok || !m_os || std::rename(m_tmp.c_str(), m_path.c_str()) != 0) throw std::runtime_error("cannot write '" + m_path + "'");

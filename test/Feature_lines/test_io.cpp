@@ -290,6 +290,8 @@ TEST(PolylinesFiles, RefusedPolylinesLeaveAnExistingFileUntouched)
 
 #include <set>
 
+namespace FLP = CGAL::Feature_lines::parameters;
+
 namespace {
 
 typedef CGAL::Surface_mesh<Point> Mesh;
@@ -314,10 +316,11 @@ Polylines cube_edges()
   return edges;
 }
 
-std::string svg_of(const Mesh& m, const Polylines& lines, const FLIO::Svg_options& options)
+template <class NamedParameters>
+std::string svg_of(const Mesh& m, const Polylines& lines, const NamedParameters& np)
 {
   std::ostringstream os;
-  EXPECT_TRUE(FLIO::write_svg(os, m, lines, options));
+  EXPECT_TRUE(FLIO::write_svg(os, m, lines, np));
   return os.str();
 }
 
@@ -358,11 +361,8 @@ TEST(WriteSvg, CubeFromACornerShowsExactlyTheNineEdgesAwayFromTheHiddenCorner)
   const Polylines edges = cube_edges();
   for(const Point eye : {Point(4, 4.5, 5), Point(-3, -3.5, -4)}) {
     const Point hidden_corner = eye.x() > 0 ? Point(0, 0, 0) : Point(1, 1, 1);
-    FLIO::Svg_options options;
-    options.camera = {{eye.x(), eye.y(), eye.z()}};
     for(auto style : {FLIO::Svg_mesh_style::SHADED, FLIO::Svg_mesh_style::NONE}) {
-      options.mesh_style = style;
-      const std::string svg = svg_of(cube, edges, options);
+      const std::string svg = svg_of(cube, edges, FLP::camera_position(eye).mesh_style(style));
       expect_xml_shape(svg);
       std::multiset<int> expected;
       for(std::size_t i = 0; i < edges.size(); ++i)
@@ -376,11 +376,10 @@ TEST(WriteSvg, CubeFromACornerShowsExactlyTheNineEdgesAwayFromTheHiddenCorner)
 
 TEST(WriteSvg, ALinePassingBehindTheCubeIsSplitInTwo)
 {
-  FLIO::Svg_options options;
-  options.camera = {{0.5, 0.5, 10.}};
-  options.target = {{0.5, 0.5, 0.5}};
-  options.up = {{0., 1., 0.}};
-  options.mesh_style = FLIO::Svg_mesh_style::NONE;
+  const auto options = FLP::camera_position(Point(0.5, 0.5, 10.))
+                           .camera_target(Point(0.5, 0.5, 0.5))
+                           .up_direction(CGAL::Epick::Vector_3(0., 1., 0.))
+                           .mesh_style(FLIO::Svg_mesh_style::NONE);
   // At z = -1 the cube hides x in [-0.11, 1.11] from the camera; the line is longer on both sides.
   const Polylines behind = {{Point(-2, 0.5, -1), Point(3, 0.5, -1)}};
   EXPECT_EQ(drawn_lines(svg_of(unit_cube(), behind, options)), (std::multiset<int>{0, 0}));
@@ -390,17 +389,14 @@ TEST(WriteSvg, ALinePassingBehindTheCubeIsSplitInTwo)
 
 TEST(WriteSvg, OutlineOfTheCubeIsItsSixSilhouetteEdgesAndShadingIsSmall)
 {
-  FLIO::Svg_options options;
-  options.camera = {{4., 4.5, 5.}};
-  options.mesh_style = FLIO::Svg_mesh_style::OUTLINE;
-  const std::string outline = svg_of(unit_cube(), Polylines(), options);
+  const auto camera = FLP::camera_position(Point(4., 4.5, 5.));
+  const std::string outline = svg_of(unit_cube(), Polylines(), camera.mesh_style(FLIO::Svg_mesh_style::OUTLINE));
   EXPECT_EQ(count(outline, "<g id=\"outline\""), 1u);
   EXPECT_EQ(count(outline, "<g id=\"mesh\""), 0u);
   const std::size_t group = outline.find("<g id=\"outline\"");
   EXPECT_EQ(count(outline.substr(group), "M"), 6u); // the hexagon seen from a corner, one move per edge
   // Shading: the three visible faces merge into at most one loop each (plus the outline).
-  options.mesh_style = FLIO::Svg_mesh_style::SHADED;
-  const std::string shaded = svg_of(unit_cube(), Polylines(), options);
+  const std::string shaded = svg_of(unit_cube(), Polylines(), camera.mesh_style(FLIO::Svg_mesh_style::SHADED));
   const std::size_t mesh = shaded.find("<g id=\"mesh\""), end = shaded.find("</g>", mesh);
   EXPECT_LE(count(shaded.substr(mesh, end - mesh), "Z"), 3u);
   EXPECT_GE(count(shaded.substr(mesh, end - mesh), "Z"), 1u);
@@ -410,15 +406,9 @@ TEST(WriteSvg, BadCameraAndOptionsThrowAndAFailedFileReturnsFalse)
 {
   const Mesh cube = unit_cube();
   std::ostringstream os;
-  FLIO::Svg_options inside;
-  inside.camera = {{0.5, 0.5, 0.5}};
-  EXPECT_THROW(FLIO::write_svg(os, cube, cube_edges(), inside), std::invalid_argument);
-  FLIO::Svg_options nan_camera;
-  nan_camera.camera = {{std::nan(""), 0., 0.}};
-  EXPECT_THROW(FLIO::write_svg(os, cube, cube_edges(), nan_camera), std::invalid_argument);
-  FLIO::Svg_options narrow;
-  narrow.width = 0;
-  EXPECT_THROW(FLIO::write_svg(os, cube, cube_edges(), narrow), std::invalid_argument);
+  EXPECT_THROW(FLIO::write_svg(os, cube, cube_edges(), FLP::camera_position(Point(0.5, 0.5, 0.5))), std::invalid_argument);
+  EXPECT_THROW(FLIO::write_svg(os, cube, cube_edges(), FLP::camera_position(Point(std::nan(""), 0., 0.))), std::invalid_argument);
+  EXPECT_THROW(FLIO::write_svg(os, cube, cube_edges(), FLP::image_width(0.)), std::invalid_argument);
   EXPECT_THROW(FLIO::write_svg(os, Mesh(), cube_edges()), std::invalid_argument);
   EXPECT_FALSE(FLIO::write_svg(temp_file("no_such_dir/out.svg"), cube, cube_edges()));
   EXPECT_TRUE(FLIO::write_svg(temp_file("cube.svg"), cube, cube_edges())); // the automatic camera
@@ -428,10 +418,8 @@ TEST(WriteSvg, ShadingTakesTheVertexColours)
 {
   Mesh cube = unit_cube();
   auto colours = cube.add_property_map<Mesh::Vertex_index, CGAL::IO::Color>("v:color", CGAL::IO::Color(200, 40, 40)).first;
-  FLIO::Svg_options options;
-  options.camera = {{4., 4.5, 5.}};
   std::ostringstream os;
-  ASSERT_TRUE(FLIO::write_svg(os, cube, cube_edges(), options, colours));
+  ASSERT_TRUE(FLIO::write_svg(os, cube, cube_edges(), FLP::camera_position(Point(4., 4.5, 5.)).vertex_color_map(colours)));
   const std::string svg = os.str(), tag = "<path fill=\"#";
   const std::size_t mesh = svg.find("<g id=\"mesh\""), end = svg.find("</g>", mesh);
   std::size_t fills = 0;
@@ -441,4 +429,19 @@ TEST(WriteSvg, ShadingTakesTheVertexColours)
   }
   EXPECT_GE(fills, 1u);
   EXPECT_EQ(drawn_lines(svg).size(), 9u); // the colours change nothing else
+}
+
+TEST(WriteSvg, TheMeshIsDrawnAtItsVertexPointMapAndTheTitleIsWritten)
+{
+  // The cube moved away by its vertex_point_map hides no edge of the unit cube: all 12 are drawn.
+  Mesh cube = unit_cube();
+  auto moved = cube.add_property_map<Mesh::Vertex_index, Point>("v:moved").first;
+  for(auto v : vertices(cube)) moved[v] = cube.point(v) + CGAL::Epick::Vector_3(10., 0., 0.);
+  const auto camera = FLP::camera_position(Point(4., 4.5, 5.)).mesh_style(FLIO::Svg_mesh_style::NONE);
+  EXPECT_EQ(drawn_lines(svg_of(cube, cube_edges(), camera)).size(), 9u);
+  EXPECT_EQ(drawn_lines(svg_of(cube, cube_edges(), camera.vertex_point_map(moved))).size(), 12u);
+  const std::string titled = svg_of(cube, cube_edges(), camera.title("a <cube>"));
+  EXPECT_EQ(count(titled, "<title>a &lt;cube&gt;</title>"), 1u);
+  EXPECT_EQ(count(svg_of(cube, cube_edges(), camera.title(std::string("cube"))), "<title>cube</title>"), 1u);
+  EXPECT_EQ(count(svg_of(cube, cube_edges(), camera), "<title>"), 0u);
 }

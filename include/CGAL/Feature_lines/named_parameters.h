@@ -37,7 +37,17 @@
   M(canyon_solver_t, canyon_solver)                                           \
   M(measure_scale_t, measure_scale)                                           \
   M(refinement_t, refinement)                                                 \
-  M(sharp_edge_angle_t, sharp_edge_angle)
+  M(sharp_edge_angle_t, sharp_edge_angle)                                     \
+  M(camera_target_t, camera_target)                                           \
+  M(up_direction_t, up_direction)                                             \
+  M(image_width_t, image_width)                                               \
+  M(line_width_t, line_width)                                                 \
+  M(line_color_t, line_color)                                                 \
+  M(mesh_style_t, mesh_style)                                                 \
+  M(max_shaded_faces_t, max_shaded_faces)                                     \
+  M(occlusion_tolerance_t, occlusion_tolerance)                               \
+  M(sample_spacing_t, sample_spacing)                                         \
+  M(title_t, title)
 
 namespace CGAL {
 namespace Feature_lines {

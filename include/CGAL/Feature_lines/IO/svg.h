@@ -11,7 +11,9 @@
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
 #include <CGAL/Bbox_3.h>
+#include <CGAL/Feature_lines/named_parameters.h>
 #include <CGAL/Kernel_traits.h>
+#include <CGAL/Simple_cartesian.h>
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
 #include <CGAL/boost/graph/named_params_helper.h>
@@ -25,10 +27,10 @@
 #include <iostream>
 #include <map>
 #include <sstream>
-#include <type_traits>
-#include <optional>
+#include <functional>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace CGAL {
@@ -46,51 +48,21 @@ enum class Svg_mesh_style
   NONE     ///< the feature lines alone
 };
 
-/*!
- * \ingroup PkgFeatureLinesIO
- * \brief the options of `write_svg()`. Lengths in the image are in pixels; lengths in space are
- * fractions of the diagonal of the mesh's bounding box.
- */
-struct Svg_options
-{
-  /// the eye of the perspective camera; none: `automatic_svg_camera()` of the mesh's bounding box and `up`
-  std::optional<std::array<double, 3> > camera;
-  /// the point the camera looks at; none: the centre of the mesh's bounding box
-  std::optional<std::array<double, 3> > target;
-  /// the direction that is up in the image (it must not be parallel to the viewing direction, else y or x is used)
-  std::array<double, 3> up = {{0., 0., 1.}};
-  /// the width of the image, at least 32; its height follows from the projected mesh
-  double width = 600.;
-  /// the stroke width of the feature lines
-  double line_width = 1.6;
-  /// the colour of the feature lines (any SVG colour)
-  std::string line_colour = "#000000";
-  /// how the mesh is drawn; `SHADED` falls back to `OUTLINE` above `max_shaded_faces`
-  Svg_mesh_style mesh_style = Svg_mesh_style::SHADED;
-  /// the largest number of faces drawn shaded (about 40 bytes each in the file)
-  std::size_t max_shaded_faces = 200000;
-  /// a point is hidden when a face lies between it and the camera farther than this from the point
-  double occlusion_tolerance = 1e-3;
-  /// the polylines are tested for visibility at points at most this far apart
-  double sample_spacing = 2e-3;
-  /// the title of the drawing (an SVG `<title>` element), if not empty
-  std::string title;
-};
-
 namespace internal {
 
-typedef std::array<double, 3> Vec;
+// The drawing is computed in double precision, whatever the kernel of the mesh.
+typedef CGAL::Simple_cartesian<double> Svg_kernel;
+typedef Svg_kernel::Point_3 Point;
+typedef Svg_kernel::Vector_3 Vector;
 
-inline Vec sub(const Vec& a, const Vec& b) { return {{a[0] - b[0], a[1] - b[1], a[2] - b[2]}}; }
-inline Vec add_scaled(const Vec& a, const Vec& b, double t) { return {{a[0] + t * b[0], a[1] + t * b[1], a[2] + t * b[2]}}; }
-inline double dot(const Vec& a, const Vec& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-inline double norm(const Vec& a) { return std::sqrt(dot(a, a)); }
-inline Vec cross(const Vec& a, const Vec& b)
+inline double norm(const Vector& v) { return std::sqrt(v.squared_length()); }
+inline Vector unit(const Vector& v) { return v / norm(v); }
+template <class P> Point to_point(const P& p) { return Point(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())); }
+template <class V> Vector to_vector(const V& v) { return Vector(CGAL::to_double(v.x()), CGAL::to_double(v.y()), CGAL::to_double(v.z())); }
+inline Point centre(const Bbox_3& b)
 {
-  return {{a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]}};
+  return Point(0.5 * (b.xmin() + b.xmax()), 0.5 * (b.ymin() + b.ymax()), 0.5 * (b.zmin() + b.zmax()));
 }
-inline Vec unit(const Vec& a) { const double n = norm(a); return {{a[0] / n, a[1] / n, a[2] / n}}; }
-template <class P> Vec to_vec(const P& p) { return {{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())}}; }
 
 inline double diagonal(const Bbox_3& b)
 {
@@ -101,27 +73,28 @@ inline double diagonal(const Bbox_3& b)
 class Svg_camera
 {
 public:
-  Svg_camera(const Vec& eye, const Vec& target, const Vec& up) : m_eye(eye)
+  Svg_camera(const Point& eye, const Point& target, const Vector& up) : m_eye(eye)
   {
-    m_forward = unit(sub(target, eye));
-    Vec right = cross(m_forward, up);
+    m_forward = unit(target - eye);
+    Vector right = cross_product(m_forward, up);
     // Fall back to another up axis when `up` is (nearly) the viewing direction.
-    for(const Vec& other : {Vec{{0., 1., 0.}}, Vec{{1., 0., 0.}}})
-      if(norm(right) < 1e-6 * norm(up)) right = cross(m_forward, other);
+    for(const Vector& other : {Vector(0., 1., 0.), Vector(1., 0., 0.)})
+      if(norm(right) < 1e-6 * norm(up)) right = cross_product(m_forward, other);
     m_right = unit(right);
-    m_up = cross(m_right, m_forward);
+    m_up = cross_product(m_right, m_forward);
   }
-  const Vec& eye() const { return m_eye; }
-  double depth(const Vec& p) const { return dot(sub(p, m_eye), m_forward); }
-  std::array<double, 2> project(const Vec& p) const
+  const Point& eye() const { return m_eye; }
+  double depth(const Point& p) const { return (p - m_eye) * m_forward; }
+  std::array<double, 2> project(const Point& p) const
   {
-    const Vec d = sub(p, m_eye);
-    const double z = dot(d, m_forward);
-    return {{dot(d, m_right) / z, -dot(d, m_up) / z}};
+    const Vector d = p - m_eye;
+    const double z = d * m_forward;
+    return {{(d * m_right) / z, -(d * m_up) / z}};
   }
 
 private:
-  Vec m_eye, m_forward, m_right, m_up;
+  Point m_eye;
+  Vector m_forward, m_right, m_up;
 };
 
 // Maps projected coordinates to pixels so that the mesh fills the width, with a margin.
@@ -138,31 +111,30 @@ struct Svg_frame
 template <class TriangleMesh, class VPM>
 class Occlusion_test
 {
-  typedef typename boost::property_traits<VPM>::value_type Point;
-  typedef typename Kernel_traits<Point>::Kernel K;
+  typedef typename Kernel_traits<typename boost::property_traits<VPM>::value_type>::Kernel K;
   typedef AABB_face_graph_triangle_primitive<TriangleMesh, VPM> Primitive;
   typedef AABB_tree<AABB_traits<K, Primitive> > Tree;
 
 public:
-  Occlusion_test(const TriangleMesh& tm, VPM vpm, const Vec& eye, double tolerance)
+  Occlusion_test(const TriangleMesh& tm, VPM vpm, const Point& eye, double tolerance)
       : m_tree(faces(tm).first, faces(tm).second, tm, vpm), m_eye(eye), m_tolerance(tolerance)
   {
     m_tree.build(); // here rather than lazily at the first query
   }
   // Visible iff no face crosses the segment from the camera to the point moved `tolerance` towards the camera.
-  bool visible(const Vec& p) const
+  bool visible(const Point& p) const
   {
-    const Vec d = sub(m_eye, p);
+    const Vector d = m_eye - p;
     const double length = norm(d);
     if(length <= m_tolerance) return true;
-    const Vec q = add_scaled(p, d, m_tolerance / length);
-    const typename K::Segment_3 s(typename K::Point_3(q[0], q[1], q[2]), typename K::Point_3(m_eye[0], m_eye[1], m_eye[2]));
+    const Point q = p + (m_tolerance / length) * d;
+    const typename K::Segment_3 s(typename K::Point_3(q.x(), q.y(), q.z()), typename K::Point_3(m_eye.x(), m_eye.y(), m_eye.z()));
     return !m_tree.do_intersect(s);
   }
 
 private:
   Tree m_tree;
-  Vec m_eye;
+  Point m_eye;
   double m_tolerance;
 };
 
@@ -177,13 +149,13 @@ inline void write_pixel(std::ostream& os, const std::array<double, 2>& q)
 // The visible runs of a polyline, sampled at most `spacing` apart; each run keeps the polyline's
 // own vertices and its two end samples. Runs of a single sample are dropped (not drawable).
 template <class Occlusion>
-std::vector<std::vector<Vec> > visible_runs(const std::vector<Vec>& polyline, const Occlusion& occlusion, double spacing)
+std::vector<std::vector<Point> > visible_runs(const std::vector<Point>& polyline, const Occlusion& occlusion, double spacing)
 {
-  std::vector<std::vector<Vec> > runs;
-  std::vector<Vec> run;
+  std::vector<std::vector<Point> > runs;
+  std::vector<Point> run;
   bool last_kept = true; // whether the last visible sample is already in `run`
-  Vec last{};
-  auto visit = [&](const Vec& p, bool is_vertex) {
+  Point last = ORIGIN;
+  auto visit = [&](const Point& p, bool is_vertex) {
     if(occlusion.visible(p)) {
       if(run.empty() || is_vertex) run.push_back(p), last_kept = true;
       else last = p, last_kept = false;
@@ -196,9 +168,9 @@ std::vector<std::vector<Vec> > visible_runs(const std::vector<Vec>& polyline, co
   };
   for(std::size_t i = 0; i < polyline.size(); ++i) {
     if(i > 0) {
-      const Vec d = sub(polyline[i], polyline[i - 1]);
+      const Vector d = polyline[i] - polyline[i - 1];
       const std::size_t n = static_cast<std::size_t>(std::ceil(norm(d) / spacing));
-      for(std::size_t k = 1; k < n; ++k) visit(add_scaled(polyline[i - 1], d, double(k) / n), false);
+      for(std::size_t k = 1; k < n; ++k) visit(polyline[i - 1] + (double(k) / n) * d, false);
     }
     visit(polyline[i], true);
   }
@@ -243,30 +215,30 @@ void write_shading(std::ostream& os, const TriangleMesh& tm, VPM vpm, const Svg_
   const auto vim = get_initialized_vertex_index_map(tm);
   const auto fim = get_initialized_face_index_map(tm);
   const auto him = get_initialized_halfedge_index_map(tm);
-  auto pixel = [&](typename GT::vertex_descriptor v) { return frame.pixel(camera.project(to_vec(get(vpm, v)))); };
+  auto pixel = [&](typename GT::vertex_descriptor v) { return frame.pixel(camera.project(to_point(get(vpm, v)))); };
   std::vector<char> vertex_visible(num_vertices(tm));
-  for(auto v : vertices(tm)) vertex_visible[get(vim, v)] = occlusion.visible(to_vec(get(vpm, v)));
+  for(auto v : vertices(tm)) vertex_visible[get(vim, v)] = occlusion.visible(to_point(get(vpm, v)));
 
   // Area vectors of the faces, for smooth shading.
-  std::vector<Vec> area(num_faces(tm));
+  std::vector<Vector> area(num_faces(tm));
   for(auto f : faces(tm)) {
     const auto h = halfedge(f, tm);
-    const Vec a = to_vec(get(vpm, source(h, tm))), b = to_vec(get(vpm, target(h, tm)));
-    area[get(fim, f)] = cross(sub(b, a), sub(to_vec(get(vpm, target(next(h, tm), tm))), a));
+    const Point a = to_point(get(vpm, source(h, tm))), b = to_point(get(vpm, target(h, tm)));
+    area[get(fim, f)] = cross_product(b - a, to_point(get(vpm, target(next(h, tm), tm))) - a);
   }
   // The Lambert shade at a corner of `f`, lit from the camera, with the normal averaged over the faces around
   // the corner that make less than 40 degrees with `f`: smooth surfaces get smooth bands (few, large regions),
   // creases stay sharp. Both sides are lit alike, so the orientation of the mesh does not matter.
   auto corner_shade = [&](typename GT::face_descriptor f, typename GT::halfedge_descriptor at) {
-    const Vec nf = unit(area[get(fim, f)]);
-    Vec n = {{0., 0., 0.}};
+    const Vector nf = unit(area[get(fim, f)]);
+    Vector n = NULL_VECTOR;
     for(auto g : faces_around_target(at, tm)) {
       if(g == GT::null_face()) continue;
-      const Vec& ng = area[get(fim, g)];
-      if(norm(ng) > 0 && dot(nf, ng) > 0.766 * norm(ng)) n = add_scaled(n, ng, 1.);
+      const Vector& ng = area[get(fim, g)];
+      if(norm(ng) > 0 && nf * ng > 0.766 * norm(ng)) n = n + ng;
     }
-    const Vec to_eye = sub(camera.eye(), to_vec(get(vpm, target(at, tm))));
-    return norm(n) > 0 ? std::abs(dot(n, to_eye)) / (norm(n) * norm(to_eye)) : 0.;
+    const Vector to_eye = camera.eye() - to_point(get(vpm, target(at, tm)));
+    return norm(n) > 0 ? std::abs(n * to_eye) / (norm(n) * norm(to_eye)) : 0.;
   };
 
   const int levels = 6;
@@ -289,9 +261,9 @@ void write_shading(std::ostream& os, const TriangleMesh& tm, VPM vpm, const Svg_
   for(auto f : faces(tm)) {
     const auto h = halfedge(f, tm);
     const std::array<typename GT::vertex_descriptor, 3> v = {{source(h, tm), target(h, tm), target(next(h, tm), tm)}};
-    std::array<Vec, 3> p;
-    for(int k = 0; k < 3; ++k) p[k] = to_vec(get(vpm, v[k]));
-    const Vec centroid = {{(p[0][0] + p[1][0] + p[2][0]) / 3, (p[0][1] + p[1][1] + p[2][1]) / 3, (p[0][2] + p[1][2] + p[2][2]) / 3}};
+    std::array<Point, 3> p;
+    for(int k = 0; k < 3; ++k) p[k] = to_point(get(vpm, v[k]));
+    const Point centroid((p[0].x() + p[1].x() + p[2].x()) / 3, (p[0].y() + p[1].y() + p[2].y()) / 3, (p[0].z() + p[1].z() + p[2].z()) / 3);
     if(norm(area[get(fim, f)]) == 0. || !occlusion.visible(centroid)) continue; // hidden faces need no painting
     const double cosine = (corner_shade(f, h) + corner_shade(f, next(h, tm)) + corner_shade(f, prev(h, tm))) / 3;
     const unsigned fill = shaded_fill(base_colour(v), (std::min)(levels - 1, int(cosine * levels)), levels);
@@ -342,24 +314,24 @@ void write_shading(std::ostream& os, const TriangleMesh& tm, VPM vpm, const Svg_
 
 // Silhouette edges (between a face turned to the camera and one turned away) and border edges.
 template <class TriangleMesh, class VPM>
-std::vector<std::vector<Vec> > outline_edges(const TriangleMesh& tm, VPM vpm, const Svg_camera& camera)
+std::vector<std::vector<Point> > outline_edges(const TriangleMesh& tm, VPM vpm, const Svg_camera& camera)
 {
   auto faces_camera = [&](typename boost::graph_traits<TriangleMesh>::halfedge_descriptor h) {
-    const Vec a = to_vec(get(vpm, source(h, tm))), b = to_vec(get(vpm, target(h, tm)));
-    const Vec c = to_vec(get(vpm, target(next(h, tm), tm)));
-    return dot(cross(sub(b, a), sub(c, a)), sub(camera.eye(), a)) > 0;
+    const Point a = to_point(get(vpm, source(h, tm))), b = to_point(get(vpm, target(h, tm)));
+    const Point c = to_point(get(vpm, target(next(h, tm), tm)));
+    return cross_product(b - a, c - a) * (camera.eye() - a) > 0;
   };
-  std::vector<std::vector<Vec> > result;
+  std::vector<std::vector<Point> > result;
   for(auto e : edges(tm)) {
     const auto h = halfedge(e, tm), o = opposite(h, tm);
     if(is_border(h, tm) || is_border(o, tm) || faces_camera(h) != faces_camera(o))
-      result.push_back(std::vector<Vec>{to_vec(get(vpm, source(h, tm))), to_vec(get(vpm, target(h, tm)))});
+      result.push_back(std::vector<Point>{to_point(get(vpm, source(h, tm))), to_point(get(vpm, target(h, tm)))});
   }
   return result;
 }
 
 template <class Occlusion>
-void write_lines(std::ostream& os, const std::vector<std::vector<Vec> >& lines, const Svg_camera& camera,
+void write_lines(std::ostream& os, const std::vector<std::vector<Point> >& lines, const Svg_camera& camera,
                  const Svg_frame& frame, const Occlusion& occlusion, double spacing, bool one_path_per_run)
 {
   std::size_t index = 0;
@@ -392,6 +364,25 @@ inline std::string escape_xml(const std::string& text)
   return out;
 }
 
+// The camera of automatic_svg_camera().
+inline Point automatic_camera(const Bbox_3& box, const Vector& up)
+{
+  // A right-handed frame (ex, ey, ez = up); with up = z it is (x, y, z).
+  const Vector ez = unit(up);
+  int helper = 0; // the coordinate axis least aligned with up, the first one on ties
+  for(int i = 1; i < 3; ++i)
+    if(std::abs(ez[i]) < std::abs(ez[helper]) - 1e-12) helper = i;
+  const Vector h(helper == 0 ? 1. : 0., helper == 1 ? 1. : 0., helper == 2 ? 1. : 0.);
+  const Vector ex = unit(h + (-(h * ez)) * ez), ey = cross_product(ez, ex);
+  const Vector direction = unit((ex + (-1.5) * ey) + ez);
+  return centre(box) + (1.8 * diagonal(box)) * direction;
+}
+
+// A string parameter, given as a `std::string` or a C string (a string literal is held by reference).
+inline std::string string_parameter(const std::string& value) { return value; }
+inline std::string string_parameter(const char* value) { return value; }
+template <class T> std::string string_parameter(const std::reference_wrapper<T>& value) { return std::string(value.get()); }
+
 } // namespace internal
 
 /*!
@@ -405,18 +396,8 @@ inline std::string escape_xml(const std::string& text)
  */
 inline std::array<double, 3> automatic_svg_camera(const Bbox_3& box, const std::array<double, 3>& up = {{0., 0., 1.}})
 {
-  using namespace internal;
-  const Vec centre = {{0.5 * (box.xmin() + box.xmax()), 0.5 * (box.ymin() + box.ymax()), 0.5 * (box.zmin() + box.zmax())}};
-  // A right-handed frame (ex, ey, ez = up); with up = z it is (x, y, z).
-  const Vec ez = unit(up);
-  int helper = 0; // the coordinate axis least aligned with up, the first one on ties
-  for(int i = 1; i < 3; ++i)
-    if(std::abs(ez[i]) < std::abs(ez[helper]) - 1e-12) helper = i;
-  Vec h = {{0., 0., 0.}};
-  h[helper] = 1.;
-  const Vec ex = unit(add_scaled(h, ez, -dot(h, ez))), ey = cross(ez, ex);
-  const Vec direction = unit(add_scaled(add_scaled(ex, ey, -1.5), ez, 1.));
-  return add_scaled(centre, direction, 1.8 * diagonal(box));
+  const internal::Point eye = internal::automatic_camera(box, internal::Vector(up[0], up[1], up[2]));
+  return {{eye.x(), eye.y(), eye.z()}};
 }
 
 /*!
@@ -424,57 +405,113 @@ inline std::array<double, 3> automatic_svg_camera(const Bbox_3& box, const std::
  * \brief writes an SVG line drawing of `polylines` on `tm` to `os`: the polylines are projected for a perspective
  * camera, their hidden parts are removed, and they are drawn over a light shading or the silhouette of `tm`.
  *
- * Each polyline is sampled at most `Svg_options::sample_spacing` apart; a sample is visible when the segment from
- * it (moved `Svg_options::occlusion_tolerance` towards the camera) to the camera crosses no face of `tm`, as an
- * `AABB_tree` of the faces tells. A polyline is split where its visibility changes, and each visible piece becomes
- * one `<path data-line="i">` element of the group `<g id="feature-lines">`, where `i` is the index of the
- * polyline in `polylines`. The shaded mesh is the group `<g id="mesh">` (faces sorted back to front, grouped by
- * grey level), the visible silhouette and border edges the group `<g id="outline">`.
+ * Each polyline is sampled at most `sample_spacing` apart; a sample is visible when the segment from it (moved
+ * `occlusion_tolerance` towards the camera) to the camera crosses no face of `tm`, as an `AABB_tree` of the faces
+ * tells. A polyline is split where its visibility changes, and each visible piece becomes one
+ * `<path data-line="i">` element of the group `<g id="feature-lines">`, where `i` is the index of the polyline in
+ * `polylines`. The shaded mesh is the group `<g id="mesh">` (faces sorted back to front, grouped by grey level),
+ * the visible silhouette and border edges the group `<g id="outline">`. Lengths in the image are in pixels;
+ * lengths in space are fractions of the diagonal of the mesh's bounding box. The drawing is computed in double
+ * precision.
  *
  * \tparam TriangleMesh a model of `FaceListGraph` whose faces are triangles
  * \tparam PolylineRange a range of ranges of points with `x()`, `y()`, `z()` (e.g. the output of `detect_feature_lines()`)
- * \tparam VertexColorMap a `ReadablePropertyMap` from vertices to `CGAL::IO::Color` (e.g. the `"v:color"` map that
- *         `read_PLY()` fills in a `Surface_mesh`); by default the mesh is shaded in grey
+ * \tparam NP a sequence of named parameters (\ref PkgFeatureLinesNamedParameters)
  *
  * \param os the output stream
  * \param tm the mesh the polylines lie on; it is the occluder and the background
  * \param polylines the lines to draw
- * \param options the camera, the image size and the style (see `Svg_options`)
- * \param vertex_colours the colours of the shaded mesh (each face takes the mean of its vertices, lightened and
- *        quantized to 8 levels per channel)
+ * \param np optional named parameters:
+ * \cgalNamedParamsBegin
+ *   \cgalParamNBegin{vertex_point_map} \cgalParamDescription{the points of the vertices of `tm`}
+ *     \cgalParamType{a `ReadablePropertyMap` from vertices to `Point_3`}
+ *     \cgalParamDefault{`boost::get(CGAL::vertex_point, tm)`} \cgalParamNEnd
+ *   \cgalParamNBegin{camera_position} \cgalParamDescription{the eye of the perspective camera}
+ *     \cgalParamType{`Point_3` (any type with `x()`, `y()`, `z()`)}
+ *     \cgalParamDefault{`automatic_svg_camera()` of the bounding box of `tm` and `up_direction`} \cgalParamNEnd
+ *   \cgalParamNBegin{camera_target} \cgalParamDescription{the point the camera looks at}
+ *     \cgalParamType{`Point_3` (any type with `x()`, `y()`, `z()`)}
+ *     \cgalParamDefault{the centre of the bounding box of `tm`} \cgalParamNEnd
+ *   \cgalParamNBegin{up_direction} \cgalParamDescription{the direction that is up in the image; if it is parallel to
+ *     the viewing direction, y or x is used}
+ *     \cgalParamType{`Vector_3` (any type with `x()`, `y()`, `z()`), not zero} \cgalParamDefault{(0, 0, 1)} \cgalParamNEnd
+ *   \cgalParamNBegin{image_width} \cgalParamDescription{the width of the image in pixels; its height follows from the
+ *     projected mesh} \cgalParamType{`double`, at least 32} \cgalParamDefault{600} \cgalParamNEnd
+ *   \cgalParamNBegin{line_width} \cgalParamDescription{the stroke width of the feature lines, in pixels}
+ *     \cgalParamType{`double` > 0} \cgalParamDefault{1.6} \cgalParamNEnd
+ *   \cgalParamNBegin{line_color} \cgalParamDescription{the colour of the feature lines (any SVG colour)}
+ *     \cgalParamType{`std::string`} \cgalParamDefault{`"#000000"`} \cgalParamNEnd
+ *   \cgalParamNBegin{mesh_style} \cgalParamDescription{how the mesh is drawn under the lines; `SHADED` falls back to
+ *     `OUTLINE` above `max_shaded_faces` faces} \cgalParamType{`Svg_mesh_style`}
+ *     \cgalParamDefault{`Svg_mesh_style::SHADED`} \cgalParamNEnd
+ *   \cgalParamNBegin{max_shaded_faces} \cgalParamDescription{the largest number of faces drawn shaded (about 40 bytes
+ *     each in the file)} \cgalParamType{`std::size_t`} \cgalParamDefault{200000} \cgalParamNEnd
+ *   \cgalParamNBegin{vertex_color_map} \cgalParamDescription{the colours of the shaded mesh: each face takes the mean
+ *     of its vertices, lightened and quantized to 8 levels per channel (e.g. the `"v:color"` map that `read_PLY()`
+ *     fills in a `Surface_mesh`)} \cgalParamType{a `ReadablePropertyMap` from vertices to `CGAL::IO::Color`}
+ *     \cgalParamDefault{none: the mesh is shaded in grey} \cgalParamNEnd
+ *   \cgalParamNBegin{occlusion_tolerance} \cgalParamDescription{a point is hidden when a face lies between it and the
+ *     camera farther than this from the point (fraction of the bounding-box diagonal)}
+ *     \cgalParamType{`double` >= 0} \cgalParamDefault{0.001} \cgalParamNEnd
+ *   \cgalParamNBegin{sample_spacing} \cgalParamDescription{the polylines are tested for visibility at points at most
+ *     this far apart (fraction of the bounding-box diagonal)} \cgalParamType{`double` > 0}
+ *     \cgalParamDefault{0.002} \cgalParamNEnd
+ *   \cgalParamNBegin{title} \cgalParamDescription{the title of the drawing (an SVG `<title>` element), if not empty}
+ *     \cgalParamType{`std::string`} \cgalParamDefault{empty} \cgalParamNEnd
+ * \cgalNamedParamsEnd
  *
  * \returns `true` on success, `false` if writing to `os` failed
- * \throws std::invalid_argument if `tm` has no faces, if an option is not finite or not positive, or if a vertex of
+ * \throws std::invalid_argument if `tm` has no faces, if a parameter is not finite or not positive, or if a vertex of
  * `tm` is not in front of the camera (the camera must be outside the mesh, looking at it)
  */
-template <class TriangleMesh, class PolylineRange, class VertexColorMap = internal::No_vertex_colours>
-bool write_svg(std::ostream& os, const TriangleMesh& tm, const PolylineRange& polylines, const Svg_options& options = Svg_options(),
-               VertexColorMap vertex_colours = VertexColorMap())
+template <class TriangleMesh, class PolylineRange, class NP = parameters::Default_named_parameters>
+bool write_svg(std::ostream& os, const TriangleMesh& tm, const PolylineRange& polylines,
+               const NP& np = parameters::default_values())
 {
   using namespace internal;
-  typedef typename boost::property_map<TriangleMesh, CGAL::vertex_point_t>::const_type VPM;
-  VPM vpm = get(CGAL::vertex_point, tm);
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  using parameters::is_default_parameter;
+  typedef typename GetVertexPointMap<TriangleMesh, NP>::const_type VPM;
+  const VPM vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point), get_const_property_map(CGAL::vertex_point, tm));
+  const auto vertex_colours = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_color_map), No_vertex_colours());
+  const double width = choose_parameter(get_parameter(np, Feature_lines::internal_np::image_width), 600.);
+  const double line_width = choose_parameter(get_parameter(np, Feature_lines::internal_np::line_width), 1.6);
+  const std::string line_color =
+      string_parameter(choose_parameter(get_parameter(np, Feature_lines::internal_np::line_color), std::string("#000000")));
+  const Svg_mesh_style mesh_style = choose_parameter(get_parameter(np, Feature_lines::internal_np::mesh_style), Svg_mesh_style::SHADED);
+  const std::size_t max_shaded_faces =
+      choose_parameter(get_parameter(np, Feature_lines::internal_np::max_shaded_faces), std::size_t(200000));
+  const double occlusion_tolerance = choose_parameter(get_parameter(np, Feature_lines::internal_np::occlusion_tolerance), 1e-3);
+  const double sample_spacing = choose_parameter(get_parameter(np, Feature_lines::internal_np::sample_spacing), 2e-3);
+  const std::string title = string_parameter(choose_parameter(get_parameter(np, Feature_lines::internal_np::title), std::string()));
+
   Bbox_3 box;
   for(auto v : vertices(tm)) box += get(vpm, v).bbox();
   if(faces(tm).first == faces(tm).second) throw std::invalid_argument("write_svg: the mesh has no faces");
   const double diag = diagonal(box);
-  auto finite = [](const Vec& v) { return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]); };
-  if(!finite(options.up) || norm(options.up) == 0.) throw std::invalid_argument("write_svg: the up vector must be finite and not zero");
-  const Vec eye = options.camera ? *options.camera : automatic_svg_camera(box, options.up);
-  const Vec target = options.target ? *options.target
-                                    : Vec{{0.5 * (box.xmin() + box.xmax()), 0.5 * (box.ymin() + box.ymax()), 0.5 * (box.zmin() + box.zmax())}};
-  if(!finite(eye) || !finite(target) || !finite(options.up) || norm(sub(target, eye)) == 0. || norm(options.up) == 0.)
+  auto finite = [](const auto& v) { return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z()); };
+  const Vector up = to_vector(choose_parameter(get_parameter(np, Feature_lines::internal_np::up_direction), Vector(0., 0., 1.)));
+  if(!finite(up) || norm(up) == 0.) throw std::invalid_argument("write_svg: the up vector must be finite and not zero");
+  Point eye, target = centre(box);
+  if constexpr(is_default_parameter<NP, Feature_lines::internal_np::camera_position_t>::value)
+    eye = automatic_camera(box, up);
+  else
+    eye = to_point(get_parameter(np, Feature_lines::internal_np::camera_position));
+  if constexpr(!is_default_parameter<NP, Feature_lines::internal_np::camera_target_t>::value)
+    target = to_point(get_parameter(np, Feature_lines::internal_np::camera_target));
+  if(!finite(eye) || !finite(target) || !finite(up) || norm(target - eye) == 0. || norm(up) == 0.)
     throw std::invalid_argument("write_svg: the camera, target and up vector must be finite, the camera distinct from the target");
-  if(!(options.width >= 32) || !(options.line_width > 0) || !(options.occlusion_tolerance >= 0) || !(options.sample_spacing > 0) ||
-     !std::isfinite(options.width) || !std::isfinite(options.sample_spacing))
-    throw std::invalid_argument("write_svg: width must be at least 32, line_width and sample_spacing positive, occlusion_tolerance >= 0");
+  if(!(width >= 32) || !(line_width > 0) || !(occlusion_tolerance >= 0) || !(sample_spacing > 0) ||
+     !std::isfinite(width) || !std::isfinite(sample_spacing))
+    throw std::invalid_argument("write_svg: image_width must be at least 32, line_width and sample_spacing positive, occlusion_tolerance >= 0");
   if(!(diag > 0) || !std::isfinite(diag)) throw std::invalid_argument("write_svg: the mesh has no finite extent");
 
-  const Svg_camera camera(eye, target, options.up);
+  const Svg_camera camera(eye, target, up);
   // Fit the projected mesh into the image.
   double xmin = HUGE_VAL, xmax = -HUGE_VAL, ymin = HUGE_VAL, ymax = -HUGE_VAL;
   for(auto v : vertices(tm)) {
-    const Vec p = to_vec(get(vpm, v));
+    const Point p = to_point(get(vpm, v));
     if(!(camera.depth(p) > 1e-6 * diag))
       throw std::invalid_argument("write_svg: the camera must be outside the mesh, with the whole mesh in front of it");
     const auto q = camera.project(p);
@@ -482,24 +519,24 @@ bool write_svg(std::ostream& os, const TriangleMesh& tm, const PolylineRange& po
     ymin = (std::min)(ymin, q[1]); ymax = (std::max)(ymax, q[1]);
   }
   Svg_frame frame;
-  const double available = options.width - 2 * frame.margin;
+  const double available = width - 2 * frame.margin;
   frame.scale = available / (std::max)((std::max)(xmax - xmin, ymax - ymin), 1e-12); // at most a square image
   frame.x0 = 0.5 * (xmin + xmax) - 0.5 * available / frame.scale;
   frame.y0 = ymin;
-  frame.width = options.width;
+  frame.width = width;
   frame.height = std::ceil((ymax - ymin) * frame.scale + 2 * frame.margin);
 
-  const Occlusion_test<TriangleMesh, VPM> occlusion(tm, vpm, eye, options.occlusion_tolerance * diag);
-  const double spacing = options.sample_spacing * diag;
+  const Occlusion_test<TriangleMesh, VPM> occlusion(tm, vpm, eye, occlusion_tolerance * diag);
+  const double spacing = sample_spacing * diag;
 
   os << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
      << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << frame.width << "\" height=\"" << frame.height
      << "\" viewBox=\"0 0 " << frame.width << " " << frame.height << "\">\n";
-  if(!options.title.empty()) os << "<title>" << escape_xml(options.title) << "</title>\n";
+  if(!title.empty()) os << "<title>" << escape_xml(title) << "</title>\n";
   os << "<rect width=\"100%\" height=\"100%\" fill=\"#ffffff\"/>\n";
 
-  Svg_mesh_style style = options.mesh_style;
-  if(style == Svg_mesh_style::SHADED && num_faces(tm) > options.max_shaded_faces) style = Svg_mesh_style::OUTLINE;
+  Svg_mesh_style style = mesh_style;
+  if(style == Svg_mesh_style::SHADED && num_faces(tm) > max_shaded_faces) style = Svg_mesh_style::OUTLINE;
   if(style == Svg_mesh_style::SHADED) write_shading(os, tm, vpm, camera, frame, occlusion, vertex_colours);
   if(style != Svg_mesh_style::NONE) {
     os << "<g id=\"outline\" fill=\"none\" stroke=\"#9a9a9a\" stroke-width=\"0.8\" stroke-linecap=\"round\">\n";
@@ -507,13 +544,13 @@ bool write_svg(std::ostream& os, const TriangleMesh& tm, const PolylineRange& po
     os << "</g>\n";
   }
 
-  std::vector<std::vector<Vec> > lines;
+  std::vector<std::vector<Point> > lines;
   for(const auto& polyline : polylines) {
     lines.emplace_back();
-    for(const auto& p : polyline) lines.back().push_back(to_vec(p));
+    for(const auto& p : polyline) lines.back().push_back(to_point(p));
   }
-  os << "<g id=\"feature-lines\" fill=\"none\" stroke=\"" << escape_xml(options.line_colour) << "\" stroke-width=\""
-     << options.line_width << "\" stroke-linecap=\"round\" stroke-linejoin=\"round\">\n";
+  os << "<g id=\"feature-lines\" fill=\"none\" stroke=\"" << escape_xml(line_color) << "\" stroke-width=\""
+     << line_width << "\" stroke-linecap=\"round\" stroke-linejoin=\"round\">\n";
   write_lines(os, lines, camera, frame, occlusion, spacing, true);
   os << "</g>\n</svg>\n";
   return bool(os.flush());
@@ -525,17 +562,16 @@ bool write_svg(std::ostream& os, const TriangleMesh& tm, const PolylineRange& po
  * \param filename the SVG file to write
  * \param tm the mesh the polylines lie on
  * \param polylines the lines to draw
- * \param options the camera, the image size and the style
- * \param vertex_colours the colours of the shaded mesh, as in the stream overload
+ * \param np optional named parameters, those of the stream overload
  * \returns `true` on success, `false` if the file cannot be written
  * \throws std::invalid_argument as the stream overload
  */
-template <class TriangleMesh, class PolylineRange, class VertexColorMap = internal::No_vertex_colours>
+template <class TriangleMesh, class PolylineRange, class NP = parameters::Default_named_parameters>
 bool write_svg(const std::string& filename, const TriangleMesh& tm, const PolylineRange& polylines,
-               const Svg_options& options = Svg_options(), VertexColorMap vertex_colours = VertexColorMap())
+               const NP& np = parameters::default_values())
 {
   std::ofstream os(filename);
-  return os && write_svg(os, tm, polylines, options, vertex_colours);
+  return os && write_svg(os, tm, polylines, np);
 }
 
 } // namespace IO
