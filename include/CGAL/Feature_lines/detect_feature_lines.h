@@ -112,7 +112,7 @@ PolylineOutputIterator detect_feature_lines(const TriangleMesh& tm, PolylineOutp
   const std::unique_ptr<const internal::Refined_surface> fine =
       refine ? internal::refine_surface(input, analysis.statistics.refinement_levels, settings.unit) : nullptr;
   if(refine && !fine) analysis = internal::without_refinement(analysis); // not manifold
-  if(settings.valley.contrast_threshold > 0) settings.valley.noise_floor = statistics.median_dihedral_angle_radians();
+  if(settings.valley.contrast_threshold > 0) settings.valley.noise_floor_radians = statistics.median_dihedral_angle_radians();
   timings.geometry = internal::Pipeline_timings::since(start);
 
   const std::vector<std::vector<internal::Vec3> > lines =

@@ -8,7 +8,8 @@
 #ifndef CGAL_FEATURE_LINES_INTERNAL_MESH_STATISTICS_H
 #define CGAL_FEATURE_LINES_INTERNAL_MESH_STATISTICS_H
 
-#include <CGAL/Feature_lines/internal/valley_extraction.h>
+#include <CGAL/Feature_lines/internal/Discrete_geometry.h>
+#include <CGAL/Feature_lines/internal/dihedral_angles.h>
 
 #include <algorithm>
 #include <cmath>

@@ -51,7 +51,7 @@ struct Valley_options
   // cannot tell them apart); their normal jump is lower. 0 here, default_contrast_threshold in
   // detect_feature_lines with Measure::NORMALS.
   double contrast_threshold = 0.;
-  double noise_floor = -1.;        // that median, in radians; < 0: of the mesh the lines are traced on
+  double noise_floor_radians = -1.; // that median; < 0: of the mesh the lines are traced on
 };
 
 // Default of `contrast_threshold` in detect_feature_lines with the normals measure (benchmark/README.md,
@@ -133,7 +133,7 @@ std::vector<std::vector<Vec3> > extract_valley_polylines(const Discrete_geometry
   contract_short_links(vg, o.spur_length, h);
 
   const Contrast_filter<Discrete_geometry<TriangleMesh> > contrast(
-      g, vg, min_contrast_radians(g, o.contrast_threshold, o.noise_floor), h_fit);
+      g, vg, min_contrast_radians(g, o.contrast_threshold, o.noise_floor_radians), h_fit);
   return filtered_polylines(vg, o.saliency_threshold, h, contrast, saliency_out);
 }
 
