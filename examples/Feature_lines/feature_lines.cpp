@@ -4,7 +4,8 @@
 //                 [--camera X,Y,Z] [--alpha A] [--beta B] [--gamma G] [--epsilon E] [--time-step T]
 //                 [--iterations N] [--roi R] [--saliency S] [--refinement F] [--canyon-out MESH.ply]
 //                 [--svg OUT.svg] [--svg-style shaded|outline|none] [--up X,Y,Z] [--loop N]
-//                 [--contrast K] [--sharp-edge-angle DEG] [--quiet]
+//                 [--contrast K] [--sharp-edge-angle DEG] [--quiet] [--record]
+//   feature_lines --batch LIST|DIR --out-dir D [--format polylines|obj|ply|vtk] [--jobs N] [...] (batch.h)
 //
 // Reads any mesh CGAL::IO::read_polygon_mesh reads (OFF, OBJ, PLY, STL, ...), triangulates polygon
 // faces, detects the feature lines and writes them in CGAL's polylines format; --svg also draws the
@@ -21,7 +22,9 @@
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 
+#include "batch.h"
 #include "ply_check.h"
+#include "run_record.h"
 
 #include <chrono>
 #include <cstdio>
@@ -51,7 +54,8 @@ const char* usage =
     "  --contrast, --sharp-edge-angle: the contrast filter on noisy meshes and the lines on input edges of clean coarse\n"
     "    meshes (defaults 1 and -1, automatic: from the angle histogram, with the normals measure; 0 otherwise; 0: off)\n"
     "  --svg: line drawing of the visible lines for --camera (default: an oblique view of the bounding box)\n"
-    "  --loop: N steps of Loop subdivision of the input first (4^N times the faces)\n";
+    "  --loop: N steps of Loop subdivision of the input first (4^N times the faces)\n"
+    "  --record: print the run's record, one JSON line, to stdout instead of the summary (ok or failed)\n";
 
 struct Options
 {
@@ -61,6 +65,7 @@ struct Options
   K::Point_3 up = K::Point_3(0, 0, 1); // the direction that is up in the SVG drawing
   std::map<std::string, double> numbers; // --alpha etc.
   bool quiet = false;
+  bool record = false; // --record
 };
 
 double parse_number(const std::string& option, const std::string& text)
@@ -112,7 +117,8 @@ Options parse(int argc, char** argv)
       o.svg_style = styles.at(style);
     }
     else if(a == "--quiet" || a == "-q") o.quiet = true;
-    else if(a == "-h" || a == "--help") { std::cout << usage; std::exit(0); }
+    else if(a == "--record") o.record = true;
+    else if(a == "-h" || a == "--help") { std::cout << usage << batch::usage; std::exit(0); }
     else if(numeric.count(a)) o.numbers[numeric.at(a)] = parse_number(a, value());
     else if(!a.empty() && a[0] == '-') throw Usage_error("unknown option " + a);
     else if(o.input.empty()) o.input = a;
@@ -256,10 +262,21 @@ private:
 
 int main(int argc, char** argv)
 {
+  if(batch::is_batch_run(argc, argv))
+    return batch::run_batch(argc, argv, usage, [](const std::vector<std::string>& arguments) {
+      std::vector<char*> a;
+      for(const std::string& s : arguments) a.push_back(const_cast<char*>(s.c_str()));
+      parse(int(a.size()), a.data());
+    });
+  const bool record = std::any_of(argv + 1, argv + argc, [](const char* a) { return std::string(a) == "--record"; });
+  Run_record r;
+  const auto t0 = std::chrono::steady_clock::now();
   try {
     const Options o = parse(argc, argv);
-    const auto t0 = std::chrono::steady_clock::now();
+    r.input = o.input;
     Mesh mesh = read_mesh(o.input);
+    r.vertices = mesh.number_of_vertices();
+    r.regime = std::nullopt; // REGIME (issue 18): the name of the regime FL::analyze_input() gives the mesh goes here.
     if(o.numbers.count("loop") && o.numbers.at("loop") > 0)
       CGAL::Subdivision_method_3::Loop_subdivision(mesh, CGAL::parameters::number_of_iterations(int(o.numbers.at("loop"))));
     Svg_output svg(o.svg);
@@ -297,16 +314,25 @@ int main(int argc, char** argv)
     for(const auto& l : lines)
       for(std::size_t i = 1; i < l.size(); ++i) length += std::sqrt(CGAL::squared_distance(l[i - 1], l[i]));
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    if(!quiet)
+    r.lines = lines.size();
+    r.total_length = length;
+    r.ok = true;
+    if(!quiet && !record)
       std::cout << o.input << ": " << mesh.number_of_vertices() << " vertices, " << lines.size()
                 << " feature lines, total length " << length << ", " << seconds << " s; wrote " << o.output
                 << (o.svg.empty() ? "" : " and " + o.svg) << "\n";
-    return 0;
+    return report(r, record, t0, 0);
   } catch(const Usage_error& e) {
-    std::cerr << "feature_lines: " << e.what() << "\n" << usage;
-    return 2;
+    std::cerr << "feature_lines: " << e.what() << "\n" << usage << batch::usage;
+    r.error = e.what();
+    return report(r, record, t0, 2);
+  } catch(const std::bad_alloc&) {
+    r.error = out_of_memory_message();
+    std::cerr << "feature_lines: " << r.error << "\n";
+    return report(r, record, t0, 1);
   } catch(const std::exception& e) {
     std::cerr << "feature_lines: " << e.what() << "\n";
-    return 1;
+    r.error = e.what();
+    return report(r, record, t0, 1);
   }
 }
