@@ -16,3 +16,14 @@ add_dependencies(test_detect feature_lines)
 target_compile_definitions(test_detect PRIVATE FEATURE_LINES_TOOL="$<TARGET_FILE:feature_lines>")
 add_dependencies(test_robustness feature_lines)
 target_compile_definitions(test_robustness PRIVATE FEATURE_LINES_TOOL="$<TARGET_FILE:feature_lines>")
+# Batch mode runs the tool; the test reads records with the tool's run_record.h.
+add_dependencies(test_batch feature_lines)
+target_compile_definitions(test_batch PRIVATE FEATURE_LINES_TOOL="$<TARGET_FILE:feature_lines>")
+target_include_directories(test_batch PRIVATE ${PROJECT_SOURCE_DIR}/examples/Feature_lines)
+# The GNU parallel recipe of the manual on CGAL's data set; skipped when parallel is not installed.
+if(FEATURE_LINES_DATA_DIR)
+  add_test(NAME batch_gnu_parallel_recipe
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/parallel_recipe.sh $<TARGET_FILE:feature_lines>
+                   ${CMAKE_CURRENT_BINARY_DIR}/parallel_recipe ${FEATURE_LINES_DATA_DIR})
+  set_tests_properties(batch_gnu_parallel_recipe PROPERTIES SKIP_RETURN_CODE 77 LABELS unit)
+endif()
