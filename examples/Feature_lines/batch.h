@@ -177,7 +177,7 @@ struct Child
   std::string out;    // what the child wrote to stdout
   std::string output; // its output file
   std::chrono::steady_clock::time_point start;
-  bool timed_out = false;
+  bool timed_out = false; // killed at the time limit (unless it had just exited)
 };
 
 // Starts `arguments` with stdin and stderr on /dev/null and stdout on a pipe, under an address-space limit.
@@ -215,7 +215,7 @@ inline Child spawn(const std::string& executable, const std::vector<std::string>
   return c;
 }
 
-// Reads what is there; closes the pipe at its end. Blocks if `wait` and the pipe is still open.
+// One read (it waits if the pipe is open and empty); closes the pipe at its end.
 inline void read_stdout(Child& c)
 {
   char buffer[4096];
@@ -240,7 +240,7 @@ inline std::string record_line_of(const std::string& out)
 
 inline std::string failure_of(const Child& c, int status, const std::string& executable, const Options& o)
 {
-  if(c.timed_out) return "time limit of " + json_number(o.time_limit_s, 6) + " s exceeded";
+  if(c.timed_out && WIFSIGNALED(status)) return "time limit of " + json_number(o.time_limit_s, 6) + " s exceeded";
   if(WIFSIGNALED(status)) {
     const int s = WTERMSIG(status);
     return "killed by signal " + std::to_string(s) + " (" + strsignal(s) + ")" +
@@ -349,9 +349,9 @@ private:
   void finished(const Child& c, int status, const rusage& usage)
   {
     std::string line = record_line_of(c.out);
-    const bool ok = WIFEXITED(status) && WEXITSTATUS(status) == 0 && !c.timed_out && !line.empty();
+    const bool ok = WIFEXITED(status) && WEXITSTATUS(status) == 0 && !line.empty();
     if(!ok) remove_output(c.output);
-    if(line.empty() || c.timed_out || WIFSIGNALED(status)) {
+    if(line.empty() || WIFSIGNALED(status)) {
       Run_record r;
       r.input = m_inputs[c.index];
       r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - c.start).count();

@@ -65,7 +65,6 @@ struct Options
   K::Point_3 up = K::Point_3(0, 0, 1); // the direction that is up in the SVG drawing
   std::map<std::string, double> numbers; // --alpha etc.
   bool quiet = false;
-  bool record = false; // --record
 };
 
 double parse_number(const std::string& option, const std::string& text)
@@ -117,7 +116,7 @@ Options parse(int argc, char** argv)
       o.svg_style = styles.at(style);
     }
     else if(a == "--quiet" || a == "-q") o.quiet = true;
-    else if(a == "--record") o.record = true;
+    else if(a == "--record") continue; // main() reads it first: a usage error has its record too
     else if(a == "-h" || a == "--help") { std::cout << usage << batch::usage; std::exit(0); }
     else if(numeric.count(a)) o.numbers[numeric.at(a)] = parse_number(a, value());
     else if(!a.empty() && a[0] == '-') throw Usage_error("unknown option " + a);

@@ -322,7 +322,8 @@ TEST(Batch, ListGivesItsPathsAsWrittenAndAllOkExitsZero)
 
 TEST(Batch, ProgressOnATerminalNamesEachFinishedInput)
 {
-  if(std::system("command -v script > /dev/null 2>&1") != 0) GTEST_SKIP() << "no script(1) (util-linux) to give the tool a terminal";
+  if(std::system("script -qec true /dev/null > /dev/null 2>&1") != 0)
+    GTEST_SKIP() << "no script(1) (util-linux) or no pseudo-terminal to give the tool a terminal";
   const fs::path d = fresh_folder();
   fs::create_directories(d / "in");
   write_file(d / "in" / "cube.off", cube_off);
