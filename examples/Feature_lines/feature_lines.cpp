@@ -205,6 +205,16 @@ std::vector<std::vector<K::Point_3> > detect(const Mesh& mesh, const Options& o,
   return lines;
 }
 
+// The regime detect_feature_lines() gives the mesh (its input analysis, run again for the record; a
+// non-manifold mesh that cannot be refined is then processed as fine).
+std::string regime_name(const Mesh& mesh, double refinement, double sharp_edge_angle)
+{
+  const FL::internal::Discrete_geometry<Mesh> g(mesh, get(CGAL::vertex_point, mesh));
+  if(g.number_of_faces() == 0) return "empty";
+  const FL::internal::Mesh_statistics<FL::internal::Discrete_geometry<Mesh> > statistics(g);
+  return FL::internal::regime_name(FL::internal::analyze_input(statistics, {refinement, sharp_edge_angle}).regime);
+}
+
 // Writes to a temporary file first so that a failure leaves no partial output behind.
 void write_lines(const std::vector<std::vector<K::Point_3> >& lines, const std::string& path)
 {
@@ -272,7 +282,6 @@ int main(int argc, char** argv)
     r.input = o.input;
     Mesh mesh = read_mesh(o.input);
     r.vertices = mesh.number_of_vertices();
-    r.regime = std::nullopt; // REGIME (issue 18): the name of the regime FL::analyze_input() gives the mesh goes here.
     if(o.numbers.count("loop") && o.numbers.at("loop") > 0)
       CGAL::Subdivision_method_3::Loop_subdivision(mesh, CGAL::parameters::number_of_iterations(int(o.numbers.at("loop"))));
     Svg_output svg(o.svg);
@@ -300,6 +309,7 @@ int main(int argc, char** argv)
                     if(!quiet) std::cerr << "\riteration " << k << ", max |dz| = " << change << "   " << std::flush;
                     return true;
                   });
+    if(record) r.regime = regime_name(mesh, number("refinement", 0.01), number("sharp_edge_angle", normals ? -1. : 0.));
     // z is asked for only when it is written: on clean coarse input the lines do not read it.
     const auto lines = o.canyon_out.empty() ? detect(mesh, o, np) : detect(mesh, o, np.vertex_canyon_map(z));
     if(!quiet) std::cerr << "\n";

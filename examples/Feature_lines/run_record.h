@@ -2,7 +2,7 @@
 //
 //   input         the input path as given
 //   vertices      vertices of the input mesh as read (null when it could not be read)
-//   regime        the named regime of the input (issue 18; null for now)
+//   regime        the regime of the input (the manual's "Architecture"); null where it was not read
 //   lines         number of feature lines (null for a failed run)
 //   total_length  sum of the lines' lengths, in the mesh's units (null for a failed run)
 //   seconds       wall-clock time of the run

@@ -281,7 +281,7 @@ TEST(Batch, DirectoryGivesOneRecordPerMeshFileMalformedFailedAndOutputsOfTheOthe
     EXPECT_EQ(rec.at("status").text, "ok") << name << ": " << rec.at("error").text;
     EXPECT_EQ(rec.at("error").text, "") << name;
     EXPECT_EQ(rec.at("vertices").number(), double(vertices)) << name;
-    EXPECT_TRUE(rec.at("regime").is_null) << name;
+    EXPECT_EQ(rec.at("regime").text, "clean coarse") << name; // plain polyhedra
     EXPECT_GT(rec.at("peak_mb").number(), 0.) << name;
     EXPECT_GE(rec.at("seconds").number(), 0.) << name;
     const std::string output = fs::path(name).stem().string() + ".polylines.txt";
