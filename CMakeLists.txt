@@ -54,4 +54,25 @@ if(FEATURE_LINES_BUILD_BENCHMARKS)
   add_subdirectory(benchmark/Feature_lines)
 endif()
 
-install(DIRECTORY include/CGAL DESTINATION include)
+# The installed package: headers, and CGAL_Feature_linesConfig.cmake defining CGAL::Feature_lines
+# for find_package(CGAL_Feature_lines) (component "development"; the tool is in the default component).
+include(CMakePackageConfigHelpers)
+set(FEATURE_LINES_VERSION 1.0.0)
+set(FEATURE_LINES_CMAKE_DIR lib/cmake/CGAL_Feature_lines)
+if(TARGET CGAL::TBB_support) # the exported target links it, so the consumer must find TBB too
+  set(FEATURE_LINES_INSTALLED_WITH_TBB TRUE)
+else()
+  set(FEATURE_LINES_INSTALLED_WITH_TBB FALSE)
+endif()
+install(DIRECTORY include/CGAL DESTINATION include COMPONENT development)
+set_target_properties(CGAL_Feature_lines PROPERTIES EXPORT_NAME Feature_lines)
+install(TARGETS CGAL_Feature_lines EXPORT CGAL_Feature_lines_targets COMPONENT development)
+install(EXPORT CGAL_Feature_lines_targets NAMESPACE CGAL:: FILE CGAL_Feature_linesTargets.cmake
+        DESTINATION ${FEATURE_LINES_CMAKE_DIR} COMPONENT development)
+configure_package_config_file(cmake/CGAL_Feature_linesConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/CGAL_Feature_linesConfig.cmake INSTALL_DESTINATION ${FEATURE_LINES_CMAKE_DIR})
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/CGAL_Feature_linesConfigVersion.cmake
+  VERSION ${FEATURE_LINES_VERSION} COMPATIBILITY SameMajorVersion ARCH_INDEPENDENT)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/CGAL_Feature_linesConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/CGAL_Feature_linesConfigVersion.cmake
+        DESTINATION ${FEATURE_LINES_CMAKE_DIR} COMPONENT development)

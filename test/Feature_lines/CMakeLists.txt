@@ -16,3 +16,10 @@ add_dependencies(test_detect feature_lines)
 target_compile_definitions(test_detect PRIVATE FEATURE_LINES_TOOL="$<TARGET_FILE:feature_lines>")
 add_dependencies(test_robustness feature_lines)
 target_compile_definitions(test_robustness PRIVATE FEATURE_LINES_TOOL="$<TARGET_FILE:feature_lines>")
+# The installed package: a project outside the tree finds it with find_package(CGAL_Feature_lines) and
+# builds and runs against it (one small translation unit).
+add_test(NAME package_consumer
+         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DPREFIX=${CMAKE_CURRENT_BINARY_DIR}/installed_package
+                 -DCONSUMER_SOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer -DCONSUMER_BUILD=${CMAKE_CURRENT_BINARY_DIR}/consumer
+                 -DCXX=${CMAKE_CXX_COMPILER} -DLAUNCHER=${CCACHE_PROGRAM} -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/check_installed_package.cmake)
+set_tests_properties(package_consumer PROPERTIES TIMEOUT 900 LABELS package)
