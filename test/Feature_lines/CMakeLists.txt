@@ -23,3 +23,11 @@ add_test(NAME package_consumer
                  -DCONSUMER_SOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer -DCONSUMER_BUILD=${CMAKE_CURRENT_BINARY_DIR}/consumer
                  -DCXX=${CMAKE_CXX_COMPILER} -DLAUNCHER=${CCACHE_PROGRAM} -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/check_installed_package.cmake)
 set_tests_properties(package_consumer PROPERTIES TIMEOUT 900 LABELS package)
+# OpenMesh (Debian: libopenmesh-dev), where found: its TriMesh_ArrayKernelT joins the generic mesh types.
+find_package(OpenMesh CONFIG QUIET)
+if(TARGET OpenMeshCore)
+  target_link_libraries(test_generic_meshes PRIVATE OpenMeshCore)
+  target_compile_definitions(test_generic_meshes PRIVATE FEATURE_LINES_WITH_OPENMESH)
+endif()
+# The generic mesh types are two translation units (compile memory).
+target_sources(test_generic_meshes PRIVATE generic_meshes_polyhedron_and_lcc.cpp)
