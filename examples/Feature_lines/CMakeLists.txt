@@ -42,3 +42,12 @@ if(BUILD_TESTING)
                          PROPERTIES RESOURCE_LOCK fandisk_polylines)
   endif()
 endif()
+
+# The lines protected in a Mesh_3 mesh (CGAL's fandisk.off).
+add_executable(protect_feature_lines_mesh_3 protect_feature_lines_mesh_3.cpp)
+target_link_libraries(protect_feature_lines_mesh_3 PRIVATE CGAL::Feature_lines)
+target_compile_definitions(protect_feature_lines_mesh_3 PRIVATE FEATURE_LINES_DATA_DIR="${FEATURE_LINES_DATA_DIR}")
+if(BUILD_TESTING AND FEATURE_LINES_DATA_DIR)
+  add_test(NAME example_protect_feature_lines_mesh_3 COMMAND protect_feature_lines_mesh_3
+           WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+endif()
