@@ -27,3 +27,18 @@ if(FEATURE_LINES_DATA_DIR)
                    ${CMAKE_CURRENT_BINARY_DIR}/parallel_recipe ${FEATURE_LINES_DATA_DIR})
   set_tests_properties(batch_gnu_parallel_recipe PROPERTIES SKIP_RETURN_CODE 77 LABELS unit)
 endif()
+# The installed package: a project outside the tree finds it with find_package(CGAL_Feature_lines) and
+# builds and runs against it (one small translation unit).
+add_test(NAME package_consumer
+         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DPREFIX=${CMAKE_CURRENT_BINARY_DIR}/installed_package
+                 -DCONSUMER_SOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer -DCONSUMER_BUILD=${CMAKE_CURRENT_BINARY_DIR}/consumer
+                 -DCXX=${CMAKE_CXX_COMPILER} -DLAUNCHER=${CCACHE_PROGRAM} -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/check_installed_package.cmake)
+set_tests_properties(package_consumer PROPERTIES TIMEOUT 900 LABELS package)
+# OpenMesh (Debian: libopenmesh-dev), where found: its TriMesh_ArrayKernelT joins the generic mesh types.
+find_package(OpenMesh CONFIG QUIET)
+if(TARGET OpenMeshCore)
+  target_link_libraries(test_generic_meshes PRIVATE OpenMeshCore)
+  target_compile_definitions(test_generic_meshes PRIVATE FEATURE_LINES_WITH_OPENMESH)
+endif()
+# The generic mesh types are two translation units (compile memory).
+target_sources(test_generic_meshes PRIVATE generic_meshes_polyhedron_and_lcc.cpp)
