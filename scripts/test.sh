@@ -1,13 +1,12 @@
 #!/usr/bin/env bash
-# Sets up, builds the test suite (Debug -O1, assertions on, AddressSanitizer and UBSan) and runs it
-# with ctest. Any sanitizer report (memory error, leak, undefined behaviour) fails its test.
+# Sets up, builds the whole suite (tests, examples, the tool) Release with CGAL's assertions on, and runs
+# it with ctest. CMake's Release flags are "-O3 -DNDEBUG", and NDEBUG defines CGAL_NDEBUG, which turns
+# CGAL_precondition/CGAL_assertion off (and Eigen's asserts): -O2 without NDEBUG keeps them.
+# The sanitizer build (ASan + UBSan) is scripts/test_sanitizers.sh; CI runs it after this one.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
-cmake -S . -B build-test -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g" \
-  -DCGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE=TRUE -DFEATURE_LINES_DATA_DIR="$PWD/data" \
-  -DFEATURE_LINES_SANITIZE=ON >/dev/null
+cmake -S . -B build-test -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE="-O2" \
+  -DFEATURE_LINES_DATA_DIR="$PWD/data" >/dev/null
 cmake --build build-test -j2
-export ASAN_OPTIONS="detect_leaks=1:${ASAN_OPTIONS:-}"
-export UBSAN_OPTIONS="print_stacktrace=1:${UBSAN_OPTIONS:-}"
 ctest --test-dir build-test --output-on-failure -j2

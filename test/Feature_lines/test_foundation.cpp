@@ -7,6 +7,7 @@
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/Euler_operations.h>
+#include <CGAL/exceptions.h>
 #include <CGAL/Polygon_mesh_processing/measure.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
 
@@ -417,4 +418,18 @@ TEST(NamedParameters, OurPackIsAcceptedByCgalFunctions)
   const auto f = *m.faces().begin();
   const double a1 = CGAL::Polygon_mesh_processing::face_area(f, m, FL::parameters::alpha(0.3).vertex_point_map(get(CGAL::vertex_point, m)));
   EXPECT_NEAR(a1, CGAL::Polygon_mesh_processing::face_area(f, m), 1e-15);
+}
+
+// scripts/test.sh builds Release without NDEBUG so that CGAL's (and Eigen's) assertions stay on; this
+// checks that they fire in the build under test (skipped in a build with NDEBUG or CGAL_NDEBUG).
+TEST(Build, CgalAssertionsFire)
+{
+#ifdef CGAL_NDEBUG
+  GTEST_SKIP() << "built with NDEBUG or CGAL_NDEBUG: CGAL's assertions are off";
+#else
+  volatile int two = 2; // not a constant the compiler could fold
+  EXPECT_THROW(CGAL_assertion(two == 3), CGAL::Assertion_exception);
+  EXPECT_THROW(CGAL_precondition(two == 3), CGAL::Precondition_exception);
+  EXPECT_NO_THROW(CGAL_assertion(two == 2));
+#endif
 }
