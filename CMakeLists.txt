@@ -44,6 +44,24 @@ endif()
 # CGAL's data set (Debian: libcgal-demo, data.tar.gz) for tests and examples on real meshes.
 set(FEATURE_LINES_DATA_DIR "" CACHE PATH "Folder holding CGAL's data set (with meshes/fandisk.off)")
 
+# detect_feature_lines() compiled once for the tests and examples (each instantiation of the pipeline costs
+# about 90 s of CPU at -O2, and most of it is the same for every named-parameter pack): a library of explicit
+# instances and a header, force-included into the targets that call the pipeline, that declares them extern.
+# See test/Feature_lines/instances/pipeline_instances.h and benchmark/README.md ("Build cost").
+option(FEATURE_LINES_SHARED_INSTANCES "Compile detect_feature_lines() once for the tests and examples" OFF)
+set(FEATURE_LINES_INSTANCES_DIR ${CMAKE_CURRENT_SOURCE_DIR}/test/Feature_lines/instances)
+if(FEATURE_LINES_SHARED_INSTANCES)
+  add_library(feature_lines_instances STATIC ${FEATURE_LINES_INSTANCES_DIR}/instances_A.cpp
+                                             ${FEATURE_LINES_INSTANCES_DIR}/instances_B.cpp)
+  target_link_libraries(feature_lines_instances PUBLIC CGAL::Feature_lines)
+endif()
+function(feature_lines_use_instances target)
+  if(FEATURE_LINES_SHARED_INSTANCES)
+    target_link_libraries(${target} PRIVATE feature_lines_instances)
+    target_compile_options(${target} PRIVATE "SHELL:-include ${FEATURE_LINES_INSTANCES_DIR}/pipeline_instances.h")
+  endif()
+endfunction()
+
 add_subdirectory(examples/Feature_lines)
 add_subdirectory(doc/Feature_lines)
 if(BUILD_TESTING)

@@ -12,6 +12,10 @@ foreach(e ${FEATURE_LINES_EXAMPLES})
   target_link_libraries(${e} PRIVATE CGAL::Feature_lines)
   target_compile_definitions(${e} PRIVATE FEATURE_LINES_DATA_DIR="${FEATURE_LINES_DATA_DIR}")
 endforeach()
+# The examples that call detect_feature_lines() link its instances (see the top-level CMakeLists.txt).
+foreach(e sharp_features_SM sharp_features_Polyhedron contours_for_camera user_scalar_field colour_edges)
+  feature_lines_use_instances(${e})
+endforeach()
 install(TARGETS feature_lines RUNTIME DESTINATION bin)
 if(FEATURE_LINES_SANITIZE)
   # CGAL 5.5's OFF reader converts a negative face index from double to an unsigned size (undefined

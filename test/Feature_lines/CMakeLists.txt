@@ -11,6 +11,9 @@ foreach(src ${FEATURE_LINES_TESTS})
   target_compile_definitions(${t} PRIVATE FEATURE_LINES_DATA_DIR="${FEATURE_LINES_DATA_DIR}")
   gtest_discover_tests(${t} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 endforeach()
+# The tests of the pipeline link its instances (see the top-level CMakeLists.txt).
+feature_lines_use_instances(test_detect)
+feature_lines_use_instances(test_robustness)
 # The pipeline tests also run the command-line tool.
 add_dependencies(test_detect feature_lines)
 target_compile_definitions(test_detect PRIVATE FEATURE_LINES_TOOL="$<TARGET_FILE:feature_lines>")
