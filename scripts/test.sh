@@ -7,6 +7,6 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 cmake -S . -B build-test -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE="-O2" \
-  -DFEATURE_LINES_DATA_DIR="$PWD/data" >/dev/null
+  -DFEATURE_LINES_DATA_DIR="$PWD/data" -DFEATURE_LINES_SANITIZE=OFF >/dev/null  # OFF: build-test was the sanitizer build before
 cmake --build build-test -j2
 ctest --test-dir build-test --output-on-failure -j2
