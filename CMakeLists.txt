@@ -48,6 +48,7 @@ set(FEATURE_LINES_DATA_DIR "" CACHE PATH "Folder holding CGAL's data set (with m
 # about 90 s of CPU at -O2, and most of it is the same for every named-parameter pack): a library of explicit
 # instances and a header, force-included into the targets that call the pipeline, that declares them extern.
 # See test/Feature_lines/instances/pipeline_instances.h and benchmark/README.md ("Build cost").
+# scripts/test.sh and scripts/test_sanitizers.sh turn it on.
 option(FEATURE_LINES_SHARED_INSTANCES "Compile detect_feature_lines() once for the tests and examples" OFF)
 set(FEATURE_LINES_INSTANCES_DIR ${CMAKE_CURRENT_SOURCE_DIR}/test/Feature_lines/instances)
 if(FEATURE_LINES_SHARED_INSTANCES)
