@@ -442,3 +442,260 @@ TEST(WriteSvg, ShadingTakesTheVertexColours)
   EXPECT_GE(fills, 1u);
   EXPECT_EQ(drawn_lines(svg).size(), 9u); // the colours change nothing else
 }
+
+// ---- OBJ, PLY and VTK lines, and the format chosen by extension (CGAL/Feature_lines/IO/lines.h) ----
+#include <CGAL/Feature_lines/IO/lines.h>
+
+#include <cstdlib>
+
+namespace {
+
+struct Line_format_case
+{
+  const char* extension;
+  bool (*write)(std::ostream&, const Polylines&, int);
+  bool (*read)(std::istream&, Polylines&);
+};
+
+const Line_format_case line_formats[] = {
+    {".obj", FLIO::write_OBJ_lines<Polylines>, FLIO::read_OBJ_lines<Point>},
+    {".ply", FLIO::write_PLY_lines<Polylines>, FLIO::read_PLY_lines<Point>},
+    {".vtk", FLIO::write_VTK_lines<Polylines>, FLIO::read_VTK_lines<Point>}};
+
+class LineFormat : public ::testing::TestWithParam<Line_format_case> {};
+
+std::string written(const Line_format_case& format, const Polylines& in, int precision = 17)
+{
+  std::ostringstream os;
+  EXPECT_TRUE(format.write(os, in, precision));
+  return os.str();
+}
+
+bool read_text(const Line_format_case& format, const std::string& text, Polylines& out)
+{
+  std::istringstream is(text);
+  return format.read(is, out);
+}
+
+std::size_t count_lines_starting_with(const std::string& text, const std::string& start)
+{
+  std::istringstream is(text);
+  std::size_t n = 0;
+  for(std::string line; std::getline(is, line);) n += line.rfind(start, 0) == 0;
+  return n;
+}
+
+} // namespace
+
+TEST_P(LineFormat, RoundTripIsBitwiseExactAndKeepsClosedPolylinesClosed)
+{
+  const Polylines in = hard_polylines<Point>(); // one open, one closed
+  Polylines out;
+  ASSERT_TRUE(read_text(GetParam(), written(GetParam(), in), out)) << written(GetParam(), in);
+  expect_bitwise_equal(out, in);
+  ASSERT_EQ(out.size(), 2u);
+  EXPECT_NE(out[0].front(), out[0].back());
+  EXPECT_EQ(out[1].front(), out[1].back());
+}
+
+TEST_P(LineFormat, AClosedPolylineWritesItsFirstPointOnce)
+{
+  const Polylines square = {{Point(0, 0, 0), Point(1, 0, 0), Point(1, 1, 0), Point(0, 1, 0), Point(0, 0, 0)}};
+  const std::string text = written(GetParam(), square);
+  // Four distinct points, whatever the layout: each coordinate line "x y z" appears once.
+  EXPECT_EQ(count(text, "0 0 0\n"), 1u) << text;
+  Polylines out;
+  ASSERT_TRUE(read_text(GetParam(), text, out));
+  expect_bitwise_equal(out, square);
+}
+
+TEST_P(LineFormat, ZeroLengthPolylineOfTwoEqualPointsRoundTrips)
+{
+  const Polylines in = {{Point(0.1, 0.2, 0.3), Point(0.1, 0.2, 0.3)}, {Point(0, 0, 0), Point(1, 0, 0)}};
+  Polylines out;
+  ASSERT_TRUE(read_text(GetParam(), written(GetParam(), in), out));
+  expect_bitwise_equal(out, in);
+}
+
+TEST_P(LineFormat, EmptySetRoundTripsToEmpty)
+{
+  Polylines out = {{Point(1, 1, 1), Point(2, 2, 2)}};
+  ASSERT_TRUE(read_text(GetParam(), written(GetParam(), Polylines()), out));
+  EXPECT_TRUE(out.empty());
+}
+
+TEST_P(LineFormat, LowerPrecisionGivesTheCoordinatesAsPrinted)
+{
+  const Polylines in = {{Point(1. / 3., -2. / 3., 123456.789), Point(0.1, 1e-7, 2)}};
+  Polylines out;
+  ASSERT_TRUE(read_text(GetParam(), written(GetParam(), in, 4), out));
+  ASSERT_EQ(out.size(), 1u);
+  ASSERT_EQ(out[0].size(), 2u);
+  for(std::size_t j = 0; j < 2; ++j)
+    for(int c = 0; c < 3; ++c) {
+      char printed[64];
+      std::snprintf(printed, sizeof(printed), "%.4g", in[0][j][c]);
+      EXPECT_TRUE(same_bits(out[0][j][c], std::strtod(printed, nullptr))) << printed << " vs " << out[0][j][c];
+    }
+}
+
+TEST_P(LineFormat, RefusesWhatThePolylinesFormatRefusesAndWritesNothing)
+{
+  for(const Polylines& in : {Polylines{{Point(1, 2, 3)}}, Polylines{{Point(0, 0, 0), Point(1, std::nan(""), 1)}}}) {
+    std::ostringstream os;
+    EXPECT_FALSE(GetParam().write(os, in, 17));
+    EXPECT_EQ(os.str(), "");
+  }
+}
+
+TEST_P(LineFormat, WriteLinesAndReadLinesChooseTheFormatByExtension)
+{
+  const std::string fname = temp_file(std::string("by_extension") + GetParam().extension);
+  const Polylines in = hard_polylines<Point>();
+  ASSERT_TRUE(FLIO::write_lines(fname, in));
+  EXPECT_FALSE(std::ifstream(fname + ".tmp").good());
+  std::ifstream is(fname);
+  Polylines direct, dispatched;
+  ASSERT_TRUE(GetParam().read(is, direct)); // the file is in the format of its extension
+  expect_bitwise_equal(direct, in);
+  ASSERT_TRUE(FLIO::read_lines(fname, dispatched));
+  expect_bitwise_equal(dispatched, in);
+  std::remove(fname.c_str());
+}
+
+TEST_P(LineFormat, TruncatedFilesAreRejected)
+{
+  if(std::string(GetParam().extension) == ".obj") GTEST_SKIP() << "OBJ has no counts: a prefix that ends at a line end is an OBJ file";
+  const std::string text = written(GetParam(), hard_polylines<Point>());
+  Polylines out;
+  // Cut among the vertices: OBJ lines then refer to missing vertices, PLY and VTK miss counted tokens.
+  EXPECT_FALSE(read_text(GetParam(), text.substr(0, text.size() / 2), out)) << text.substr(0, text.size() / 2);
+}
+
+INSTANTIATE_TEST_SUITE_P(Formats, LineFormat, ::testing::ValuesIn(line_formats),
+                         [](const auto& info) { return std::string(info.param.extension + 1); });
+
+TEST(LinesFormat, ExtensionsAreMatchedIgnoringCaseAndAnUnknownOneThrows)
+{
+  EXPECT_EQ(FLIO::lines_format("a/b.polylines.txt"), FLIO::Lines_format::POLYLINES);
+  EXPECT_EQ(FLIO::lines_format("b.OBJ"), FLIO::Lines_format::OBJ);
+  EXPECT_EQ(FLIO::lines_format("b.Ply"), FLIO::Lines_format::PLY);
+  EXPECT_EQ(FLIO::lines_format("b.vtk"), FLIO::Lines_format::VTK);
+  for(const char* bad : {"b.txt", "b.svg", "b", "obj", ".vtk", "b.vtp"}) {
+    EXPECT_THROW(FLIO::lines_format(bad), std::invalid_argument) << bad;
+    EXPECT_THROW(FLIO::write_lines(bad, Polylines()), std::invalid_argument) << bad;
+  }
+}
+
+TEST(LinesFormat, AFailedWriteLeavesAnExistingFileAndNoTemporary)
+{
+  const std::string fname = temp_file("untouched.obj");
+  const Polylines good = {{Point(0, 0, 0), Point(1, 1, 1)}};
+  ASSERT_TRUE(FLIO::write_lines(fname, good));
+  EXPECT_FALSE(FLIO::write_lines(fname, Polylines{{Point(1, 2, 3)}}));
+  EXPECT_FALSE(std::ifstream(fname + ".tmp").good());
+  Polylines out;
+  ASSERT_TRUE(FLIO::read_lines(fname, out));
+  expect_bitwise_equal(out, good);
+  EXPECT_FALSE(FLIO::write_lines(temp_file("no_such_dir/x.vtk"), good));
+  std::remove(fname.c_str());
+}
+
+TEST(ReadOBJLines, ReadsRelativeAndSlashIndicesAndSkipsOtherElements)
+{
+  Polylines out;
+  std::istringstream is("# a mesh with lines\nv 0 0 0\nv 1 0 0 0.5 0.5 0.5\nvn 0 0 1\nf 1 2 1\n"
+                        "v 1 1 0\ng lines\nl -3 -2/2 -1\nl 3 1\n");
+  ASSERT_TRUE(FLIO::read_OBJ_lines(is, out));
+  ASSERT_EQ(out.size(), 2u);
+  EXPECT_EQ(out[0], (std::vector<Point>{Point(0, 0, 0), Point(1, 0, 0), Point(1, 1, 0)}));
+  EXPECT_EQ(out[1], (std::vector<Point>{Point(1, 1, 0), Point(0, 0, 0)}));
+}
+
+TEST(ReadOBJLines, RejectsBadIndicesAndVertices)
+{
+  for(const char* bad : {"v 0 0 0\nv 1 0 0\nl 1 3\n", "v 0 0 0\nv 1 0 0\nl 0 1\n", "v 0 0 0\nv 1 0 0\nl 1\n",
+                         "v 0 0 0\nv 1 0 0\nl -3 1\n", "v 0 0 0\nv 1 0 0\nl 1 x\n", "v 0 0\nl 1 1\n",
+                         "v 0 nan 0\nv 1 0 0\nl 1 2\n"}) {
+    Polylines out;
+    std::istringstream is(bad);
+    EXPECT_FALSE(FLIO::read_OBJ_lines(is, out)) << bad;
+  }
+}
+
+TEST(ReadPLYLines, ChainsEdgesInFileOrderAndSkipsOtherElements)
+{
+  Polylines out;
+  std::istringstream is("ply\nformat ascii 1.0\ncomment other tool\nelement vertex 4\nproperty float x\n"
+                        "property uchar red\nproperty float y\nproperty float z\nelement face 1\n"
+                        "property list uchar int vertex_indices\nelement edge 4\nproperty int vertex1\n"
+                        "property int vertex2\nproperty uchar green\nend_header\n"
+                        "0 9 0 0\n1 9 0 0\n1 9 1 0\n0 9 1 0\n3 0 1 2\n0 1 7\n1 2 7\n3 2 7\n1 3 7\n");
+  ASSERT_TRUE(FLIO::read_PLY_lines(is, out));
+  ASSERT_EQ(out.size(), 3u); // 0-1-2, then 3-2 (does not start at 2), then 1-3 (does not start at 2)
+  EXPECT_EQ(out[0], (std::vector<Point>{Point(0, 0, 0), Point(1, 0, 0), Point(1, 1, 0)}));
+  EXPECT_EQ(out[1], (std::vector<Point>{Point(0, 1, 0), Point(1, 1, 0)}));
+  EXPECT_EQ(out[2], (std::vector<Point>{Point(1, 0, 0), Point(0, 1, 0)}));
+}
+
+TEST(ReadPLYLines, AnEdgeBackToTheFirstVertexClosesTheChain)
+{
+  Polylines out;
+  std::istringstream is("ply\nformat ascii 1.0\nelement vertex 3\nproperty double x\nproperty double y\n"
+                        "property double z\nelement edge 4\nproperty int vertex1\nproperty int vertex2\nend_header\n"
+                        "0 0 0\n1 0 0\n1 1 0\n0 1\n1 2\n2 0\n0 1\n");
+  ASSERT_TRUE(FLIO::read_PLY_lines(is, out));
+  ASSERT_EQ(out.size(), 2u); // the loop 0-1-2-0, then 0-1 starts anew although it begins where the loop ends
+  EXPECT_EQ(out[0].size(), 4u);
+  EXPECT_EQ(out[0].front(), out[0].back());
+  EXPECT_EQ(out[1], (std::vector<Point>{Point(0, 0, 0), Point(1, 0, 0)}));
+}
+
+TEST(ReadPLYLines, RejectsBinaryFilesBadHeadersAndBadIndices)
+{
+  const std::string vertices = "element vertex 2\nproperty float x\nproperty float y\nproperty float z\n";
+  const std::string edge = "element edge 1\nproperty int vertex1\nproperty int vertex2\nend_header\n0 0 0\n1 0 0\n";
+  for(const std::string bad : {"ply\nformat binary_little_endian 1.0\n" + vertices + edge + "0 1\n",
+                               "ply\nformat ascii 1.0\n" + vertices + edge + "0 2\n",
+                               "ply\nformat ascii 1.0\n" + vertices + edge + "0 -1\n",
+                               "ply\nformat ascii 1.0\n" + vertices + edge + "0\n",
+                               "ply\nformat ascii 1.0\nproperty float x\n" + vertices + edge + "0 1\n",
+                               "ply\nformat ascii 1.0\nelement vertex 2\nproperty float x\n" + edge + "0 1\n",
+                               "ply\nformat ascii 1.0\nelement thing 1000000000000\n" + vertices + edge + "0 1\n",
+                               std::string("ply\n") + vertices + edge + "0 1\n"}) {
+    Polylines out;
+    std::istringstream is(bad);
+    EXPECT_FALSE(FLIO::read_PLY_lines(is, out)) << bad;
+  }
+}
+
+TEST(ReadVTKLines, SkipsOtherCellsAndStopsAtAttributes)
+{
+  Polylines out;
+  std::istringstream is("# vtk DataFile Version 2.0\nfrom elsewhere\nASCII\nDATASET POLYDATA\nPOINTS 3 float\n"
+                        "0 0 0 1 0 0\n1 1 0\nVERTICES 1 2\n1 0\nLINES 2 7\n3 0 1 2\n2 2 0\nPOLYGONS 1 4 3 0 1 2\n"
+                        "POINT_DATA 3\nSCALARS s float 1\nLOOKUP_TABLE default\n0 1 2\n");
+  ASSERT_TRUE(FLIO::read_VTK_lines(is, out));
+  ASSERT_EQ(out.size(), 2u);
+  EXPECT_EQ(out[0], (std::vector<Point>{Point(0, 0, 0), Point(1, 0, 0), Point(1, 1, 0)}));
+  EXPECT_EQ(out[1], (std::vector<Point>{Point(1, 1, 0), Point(0, 0, 0)}));
+}
+
+TEST(ReadVTKLines, RejectsBinaryOtherDatasetsVersion5AndBadCells)
+{
+  const std::string head = "# vtk DataFile Version 3.0\nt\n";
+  const std::string points = "DATASET POLYDATA\nPOINTS 2 double\n0 0 0 1 0 0\n";
+  for(const std::string bad : {head + "BINARY\n" + points + "LINES 1 3\n2 0 1\n",
+                               head + "ASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS 2 double\n0 0 0 1 0 0\n",
+                               head + "ASCII\n" + points + "LINES 2 4\nOFFSETS vtktypeint64\n0 2\n",
+                               head + "ASCII\n" + points + "LINES 1 4\n2 0 1\n",
+                               head + "ASCII\n" + points + "LINES 1 3\n2 0 2\n",
+                               head + "ASCII\n" + points + "LINES 1 2\n1 0\n",
+                               head + "ASCII\n" + points + "LINES 1 3\n2 0\n",
+                               head + "ASCII\nDATASET POLYDATA\nPOINTS 2 double\n0 0 0 1 0 inf\nLINES 1 3\n2 0 1\n",
+                               "# not vtk\nt\nASCII\n" + points + "LINES 1 3\n2 0 1\n"}) {
+    Polylines out;
+    std::istringstream is(bad);
+    EXPECT_FALSE(FLIO::read_VTK_lines(is, out)) << bad;
+  }
+}

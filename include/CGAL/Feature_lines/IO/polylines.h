@@ -40,6 +40,18 @@ public:
 
   bool next_coordinate(double& d) { return next_number(d) && std::isfinite(d); }
 
+  // The next whitespace-separated token, whatever it is; false at the end of the line.
+  bool next_token(std::string& token)
+  {
+    skip_blanks();
+    const char* token_end = m_pos;
+    while(token_end != m_end && !is_blank(*token_end)) ++token_end;
+    if(token_end == m_pos) return false;
+    token.assign(m_pos, token_end);
+    m_pos = token_end;
+    return true;
+  }
+
 private:
   static bool is_blank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }
   void skip_blanks() { while(m_pos != m_end && is_blank(*m_pos)) ++m_pos; }
