@@ -1,16 +1,18 @@
 // feature_lines: the command-line tool of the package.
 //
-//   feature_lines INPUT [-o OUT.polylines.txt] [--measure normals|mean|gaussian|contour|contour-band|view|lightness|scalar:NAME]
+//   feature_lines INPUT [-o OUT.polylines.txt|OUT.obj|OUT.ply|OUT.vtk] [--measure normals|mean|gaussian|contour|contour-band|view|lightness|scalar:NAME]
 //                 [--camera X,Y,Z] [--alpha A] [--beta B] [--gamma G] [--epsilon E] [--time-step T]
-//                 [--iterations N] [--roi R] [--saliency S] [--refinement F] [--canyon-out MESH.ply]
+//                 [--iterations N] [--roi R] [--saliency S] [--refinement F] [--canyon-out MESH.ply|MESH.vtk]
 //                 [--svg OUT.svg] [--svg-style shaded|outline|none] [--up X,Y,Z] [--loop N]
 //                 [--contrast K] [--sharp-edge-angle DEG] [--quiet]
 //
 // Reads any mesh CGAL::IO::read_polygon_mesh reads (OFF, OBJ, PLY, STL, ...), triangulates polygon
-// faces, detects the feature lines and writes them in CGAL's polylines format; --svg also draws the
+// faces, detects the feature lines and writes them in the format of the extension of -o (IO::write_lines():
+// CGAL's polylines text, OBJ, PLY or VTK lines); --svg also draws the
 // visible lines over the shaded mesh, seen from --camera (default: IO::automatic_svg_camera()), which
 // is also the camera of the view-dependent measures.
-#include <CGAL/Feature_lines/IO/polylines.h>
+#include <CGAL/Feature_lines/IO/lines.h>
+#include <CGAL/Feature_lines/IO/mesh_file_check.h>
 #include <CGAL/Feature_lines/IO/svg.h>
 #include <CGAL/Feature_lines/detect_feature_lines.h>
 
@@ -20,8 +22,6 @@
 #include <CGAL/Subdivision_method_3/subdivision_methods_3.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
-
-#include "ply_check.h"
 
 #include <chrono>
 #include <cstdio>
@@ -42,11 +42,13 @@ namespace {
 struct Usage_error : std::runtime_error { using std::runtime_error::runtime_error; };
 
 const char* usage =
-    "usage: feature_lines INPUT [-o OUT.polylines.txt] [--measure normals|mean|gaussian|contour|contour-band|view|lightness|scalar:NAME]\n"
+    "usage: feature_lines INPUT [-o OUT.polylines.txt|OUT.obj|OUT.ply|OUT.vtk] [--measure normals|mean|gaussian|contour|contour-band|view|lightness|scalar:NAME]\n"
     "                     [--camera X,Y,Z] [--alpha A] [--beta B] [--gamma G] [--epsilon E] [--time-step T]\n"
-    "                     [--iterations N] [--roi R] [--saliency S] [--refinement F] [--canyon-out MESH.ply]\n"
+    "                     [--iterations N] [--roi R] [--saliency S] [--refinement F] [--canyon-out MESH.ply|MESH.vtk]\n"
     "                     [--svg OUT.svg] [--svg-style shaded|outline|none] [--up X,Y,Z] [--loop N]\n"
     "                     [--contrast K] [--sharp-edge-angle DEG] [--quiet]\n"
+    "  -o: the lines, in the format of the extension (default INPUT's name .polylines.txt)\n"
+    "  --canyon-out: the mesh with z per vertex (PLY: quality, canyon and a white-to-red colour; VTK: scalars canyon)\n"
     "  --measure: u0 (default normals); --refinement: internal subdivision to a mean edge of F x bbox diagonal (0: off)\n"
     "  --contrast, --sharp-edge-angle: the contrast filter on noisy meshes and the lines on input edges of clean coarse\n"
     "    meshes (defaults 1 and -1, automatic: from the angle histogram, with the normals measure; 0 otherwise; 0: off)\n"
@@ -79,6 +81,19 @@ K::Point_3 parse_point(const std::string& option, const std::string& text)
   if(!std::getline(ss, a, ',') || !std::getline(ss, b, ',') || !std::getline(ss, c, ',') || std::getline(ss, rest))
     throw Usage_error("option " + option + " expects X,Y,Z, got '" + text + "'");
   return K::Point_3(parse_number(option, a), parse_number(option, b), parse_number(option, c));
+}
+
+// An output whose extension names no format is a usage error before any work.
+void check_output_extensions(const Options& o)
+{
+  try {
+    FL::IO::lines_format(o.output);
+  } catch(const std::invalid_argument& e) {
+    throw Usage_error(e.what());
+  }
+  const std::string ext = o.canyon_out.substr(o.canyon_out.find_last_of('.') + 1);
+  if(!o.canyon_out.empty() && ext != "ply" && ext != "PLY" && ext != "vtk" && ext != "VTK")
+    throw Usage_error("--canyon-out expects a .ply or .vtk file, got '" + o.canyon_out + "'");
 }
 
 Options parse(int argc, char** argv)
@@ -135,6 +150,7 @@ Options parse(int argc, char** argv)
     stem = stem.substr(0, stem.find_last_of('.'));
     o.output = stem + ".polylines.txt";
   }
+  check_output_extensions(o);
   return o;
 }
 
@@ -144,11 +160,14 @@ Mesh read_mesh(const std::string& path)
   const std::string ext = path.substr(path.find_last_of('.') + 1);
   std::ifstream probe(path);
   if(!probe) throw std::runtime_error("cannot open '" + path + "'");
+  // Counts and list lengths against the file size, before CGAL's readers allocate what they announce.
+  std::string problem;
+  if(!FL::IO::check_mesh_file(path, problem)) throw std::runtime_error("'" + path + "': " + problem);
   // The stream overload of read_PLY is Surface_mesh's own: it keeps vertex colours ("v:color") and
   // other vertex properties (for --measure scalar:NAME); the file-name overload is the generic one.
   std::ifstream ply(path, std::ios::binary);
   const bool is_ply = ext == "ply" || ext == "PLY";
-  const bool ok = is_ply ? ply_indices_in_range<K::Point_3>(path) && CGAL::IO::read_PLY(ply, mesh) : CGAL::IO::read_polygon_mesh(path, mesh);
+  const bool ok = is_ply ? CGAL::IO::read_PLY(ply, mesh) : CGAL::IO::read_polygon_mesh(path, mesh);
   if(!ok) throw std::runtime_error("cannot read a polygon mesh from '" + path + "' (unknown format or invalid mesh)");
   if(mesh.number_of_faces() == 0) throw std::runtime_error("'" + path + "' has no faces");
   if(!CGAL::is_triangle_mesh(mesh) && !CGAL::Polygon_mesh_processing::triangulate_faces(mesh))
@@ -156,19 +175,45 @@ Mesh read_mesh(const std::string& path)
   return mesh;
 }
 
-// z as a white (1) to red (0) ramp and as a scalar "canyon" property, in a PLY file.
+// z as legacy VTK polygonal data with the point scalars "canyon", which ParaView colours by.
+bool write_canyon_VTK(std::ostream& os, const Mesh& mesh, Mesh::Property_map<Vertex, double> z)
+{
+  std::map<Vertex, std::size_t> index;
+  for(Vertex v : mesh.vertices()) index.emplace(v, index.size());
+  os.precision(17);
+  os << "# vtk DataFile Version 3.0\ncanyon function z\nASCII\nDATASET POLYDATA\nPOINTS " << index.size() << " double\n";
+  for(Vertex v : mesh.vertices()) os << mesh.point(v) << "\n";
+  os << "POLYGONS " << mesh.number_of_faces() << " " << 4 * mesh.number_of_faces() << "\n";
+  for(auto f : mesh.faces()) {
+    os << 3;
+    for(Vertex v : CGAL::vertices_around_face(mesh.halfedge(f), mesh)) os << " " << index.at(v);
+    os << "\n";
+  }
+  os << "POINT_DATA " << index.size() << "\nSCALARS canyon float 1\nLOOKUP_TABLE default\n";
+  for(Vertex v : mesh.vertices()) os << float(z[v]) << "\n";
+  return bool(os);
+}
+
+// z per vertex: a PLY with the vertex properties quality (MeshLab's colour by quality) and canyon, and
+// a white (1) to red (0) colour ramp; or a legacy VTK file with the point scalars canyon (ParaView).
 void write_canyon_mesh(const Mesh& mesh, Mesh::Property_map<Vertex, double> z, const std::string& path)
 {
+  const std::string ext = path.substr(path.find_last_of('.') + 1);
+  std::ofstream os(path, std::ios::binary);
+  if(ext == "vtk" || ext == "VTK") {
+    if(!os || !write_canyon_VTK(os, mesh, z) || !os.flush()) throw std::runtime_error("cannot write '" + path + "'");
+    return;
+  }
   Mesh out = mesh;
   auto color = out.add_property_map<Vertex, CGAL::IO::Color>("v:color").first;
+  auto quality = out.add_property_map<Vertex, float>("v:quality").first;
   auto canyon = out.add_property_map<Vertex, float>("v:canyon").first;
   for(Vertex v : out.vertices()) {
     const double t = std::clamp(z[v], 0., 1.);
     const auto g = static_cast<unsigned char>(255 * t);
     color[v] = CGAL::IO::Color(255, g, g);
-    canyon[v] = float(z[v]);
+    quality[v] = canyon[v] = float(z[v]);
   }
-  std::ofstream os(path, std::ios::binary);
   if(!os || !CGAL::IO::write_PLY(os, out) || !os.flush()) throw std::runtime_error("cannot write '" + path + "'");
 }
 
@@ -200,14 +245,11 @@ std::vector<std::vector<K::Point_3> > detect(const Mesh& mesh, const Options& o,
   return lines;
 }
 
-// Writes to a temporary file first so that a failure leaves no partial output behind.
+// In the format of the extension; IO::write_lines() writes a temporary file first and renames it, so
+// that a failure leaves no partial output behind.
 void write_lines(const std::vector<std::vector<K::Point_3> >& lines, const std::string& path)
 {
-  const std::string tmp = path + ".tmp";
-  if(!FL::IO::write_polylines(tmp, lines) || std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw std::runtime_error("cannot write '" + path + "'");
-  }
+  if(!FL::IO::write_lines(path, lines)) throw std::runtime_error("cannot write '" + path + "'");
 }
 
 // The camera of the SVG drawing and of the view-dependent measures when --camera is not given.

@@ -16,3 +16,11 @@ add_dependencies(test_detect feature_lines)
 target_compile_definitions(test_detect PRIVATE FEATURE_LINES_TOOL="$<TARGET_FILE:feature_lines>")
 add_dependencies(test_robustness feature_lines)
 target_compile_definitions(test_robustness PRIVATE FEATURE_LINES_TOOL="$<TARGET_FILE:feature_lines>")
+# VTK's own readers open the tool's .obj, .ply and .vtk outputs (Debian's python3-vtk9 is built for
+# /usr/bin/python3); skipped (77) where VTK's Python modules are absent.
+find_program(FEATURE_LINES_SYSTEM_PYTHON python3 HINTS /usr/bin)
+if(FEATURE_LINES_SYSTEM_PYTHON)
+  add_test(NAME tool_outputs_open_in_vtk
+           COMMAND ${FEATURE_LINES_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/vtk_readers.py $<TARGET_FILE:feature_lines>)
+  set_tests_properties(tool_outputs_open_in_vtk PROPERTIES SKIP_RETURN_CODE 77 LABELS unit)
+endif()

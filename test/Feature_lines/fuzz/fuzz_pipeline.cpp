@@ -13,7 +13,7 @@
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 
-#include "../../../examples/Feature_lines/ply_check.h" // the tool's own check
+#include <CGAL/Feature_lines/IO/mesh_file_check.h> // the tool's own check
 
 #include <cstdint>
 #include <cstdio>
@@ -40,7 +40,9 @@ bool read_like_the_tool(const std::string& bytes, Mesh& mesh)
   bool ok = false;
   try {
     std::ifstream is(path, std::ios::binary);
-    ok = ply ? ply_indices_in_range<K::Point_3>(path) && CGAL::IO::read_PLY(is, mesh) : CGAL::IO::read_polygon_mesh(path, mesh);
+    std::string problem;
+    ok = FL::IO::check_mesh_file(path, problem) &&
+         (ply ? CGAL::IO::read_PLY(is, mesh) : CGAL::IO::read_polygon_mesh(path, mesh));
     ok = ok && mesh.number_of_faces() > 0 && mesh.number_of_faces() <= max_faces;
     ok = ok && (CGAL::is_triangle_mesh(mesh) || CGAL::Polygon_mesh_processing::triangulate_faces(mesh));
     ok = ok && mesh.number_of_faces() <= max_faces;

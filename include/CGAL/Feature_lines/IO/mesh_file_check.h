@@ -1,0 +1,402 @@
+// Copyright (c) 2026 CGAL Feature Lines contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// A check of a PLY or OFF file before CGAL 5.5's readers see it: every count in the file must fit
+// in the bytes that follow it, so that a forged count fails at once instead of making the reader
+// allocate gigabytes (or loop for ever), and the PLY vertex indices that Surface_mesh's reader uses
+// unchecked must be in range.
+
+#ifndef CGAL_FEATURE_LINES_IO_MESH_FILE_CHECK_H
+#define CGAL_FEATURE_LINES_IO_MESH_FILE_CHECK_H
+
+#include <algorithm>
+#include <cctype>
+#include <cstdint>
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Feature_lines {
+namespace IO {
+namespace internal {
+
+// The number of decimal digits of the largest count read from a header (more is an error).
+constexpr std::size_t max_count_digits = 18;
+
+inline bool parse_header_count(const std::string& word, unsigned long long& n)
+{
+  if(word.empty() || word.size() > max_count_digits || word.find_first_not_of("0123456789") != std::string::npos)
+    return false;
+  n = std::stoull(word);
+  return true;
+}
+
+struct PLY_property_layout
+{
+  std::string name;
+  bool list = false;
+  int count_bytes = 0; // of a list's length
+  bool count_signed = false;
+  int bytes = 0;       // of a scalar, or of each list item
+  bool item_signed = false, item_integer = false;
+};
+
+// Whether Surface_mesh's PLY reader takes the values of `p` in element `element` as vertex indices.
+inline bool is_vertex_index(const std::string& element, const PLY_property_layout& p)
+{
+  if(element == "face" || element == "faces") return p.list && (p.name == "vertex_indices" || p.name == "vertex_index");
+  if(element == "edge") return !p.list && (p.name == "vertex1" || p.name == "vertex2");
+  if(element == "halfedge") return !p.list && (p.name == "source" || p.name == "target");
+  return false;
+}
+
+struct PLY_element_layout
+{
+  std::string name;
+  unsigned long long count = 0;
+  std::vector<PLY_property_layout> properties;
+};
+
+// The size in bytes of a PLY scalar type, 0 if unknown; `is_signed` and `is_integer` say which kind.
+inline int PLY_type_bytes(const std::string& type, bool& is_signed, bool& is_integer)
+{
+  static const std::map<std::string, int> sizes = {
+      {"char", -1}, {"int8", -1}, {"uchar", 1}, {"uint8", 1}, {"short", -2}, {"int16", -2}, {"ushort", 2},
+      {"uint16", 2}, {"int", -4}, {"int32", -4}, {"uint", 4}, {"uint32", 4}, {"float", 0}, {"float32", 0},
+      {"double", 8}, {"float64", 8}};
+  const auto it = sizes.find(type);
+  if(it == sizes.end()) return 0;
+  is_integer = type.find("float") == std::string::npos && type != "double";
+  is_signed = it->second < 0;
+  return it->second == 0 ? 4 : std::abs(it->second);
+}
+
+// Reads one unsigned or signed integer of `bytes` bytes; false at the end of the file.
+inline bool read_binary_count(std::istream& is, int bytes, bool is_signed, bool big_endian, long long& value)
+{
+  unsigned char b[8];
+  if(!is.read(reinterpret_cast<char*>(b), bytes)) return false;
+  unsigned long long u = 0;
+  for(int i = 0; i < bytes; ++i) u |= static_cast<unsigned long long>(b[big_endian ? bytes - 1 - i : i]) << (8 * i);
+  if(is_signed && (u >> (8 * bytes - 1)) != 0) u |= ~0ull << (8 * bytes); // sign extension
+  value = static_cast<long long>(u);
+  return true;
+}
+
+// The bytes left from the stream's position to the end of a file of `file_size` bytes.
+inline unsigned long long bytes_left(std::istream& is, unsigned long long file_size)
+{
+  const auto at = static_cast<unsigned long long>(is.tellg());
+  return at <= file_size ? file_size - at : 0;
+}
+
+// The next whitespace-separated token, read from the stream's buffer (fast on large files).
+inline bool next_ascii_token(std::istream& is, std::string& token)
+{
+  token.clear();
+  std::streambuf& buffer = *is.rdbuf();
+  int c = buffer.sgetc();
+  while(c != std::char_traits<char>::eof() && std::isspace(c)) c = buffer.snextc();
+  while(c != std::char_traits<char>::eof() && !std::isspace(c)) {
+    token.push_back(char(c));
+    c = buffer.snextc();
+  }
+  return !token.empty();
+}
+
+inline bool PLY_header(std::istream& is, unsigned long long file_size, std::string& format,
+                       std::vector<PLY_element_layout>& elements, std::string& error)
+{
+  std::string line, keyword;
+  while(std::getline(is, line)) {
+    std::istringstream words(line);
+    keyword.clear();
+    words >> keyword;
+    if(keyword == "end_header") return true;
+    if(keyword == "format") words >> format;
+    if(keyword == "element") {
+      std::string name, count;
+      words >> name >> count;
+      elements.push_back({name, 0, {}});
+      if(!parse_header_count(count, elements.back().count) || elements.back().count > file_size) {
+        error = "PLY element '" + name + "' has an invalid count '" + count + "' for a file of " +
+                std::to_string(file_size) + " bytes";
+        return false;
+      }
+    }
+    if(keyword == "property") {
+      if(elements.empty()) { error = "PLY property before any element"; return false; }
+      std::string type, count_type;
+      words >> type;
+      PLY_property_layout p;
+      bool is_integer = false;
+      if(type == "list") {
+        words >> count_type >> type;
+        p.list = true;
+        p.count_bytes = PLY_type_bytes(count_type, p.count_signed, is_integer);
+        if(p.count_bytes == 0 || !is_integer) { error = "PLY list with count type '" + count_type + "'"; return false; }
+      }
+      words >> p.name;
+      p.bytes = PLY_type_bytes(type, p.item_signed, p.item_integer);
+      if(p.bytes == 0) { error = "unknown PLY property type '" + type + "'"; return false; }
+      if(is_vertex_index(elements.back().name, p) && !p.item_integer) {
+        error = "PLY vertex indices '" + p.name + "' of type '" + type + "'";
+        return false;
+      }
+      elements.back().properties.push_back(p);
+    }
+  }
+  error = "PLY header without end_header";
+  return false;
+}
+
+// One scalar of `p`, skipped or, for a vertex index, read and checked against the vertices so far.
+inline bool PLY_scalar(std::istream& is, bool binary, bool big_endian, const PLY_property_layout& p,
+                       bool index, unsigned long long vertices, std::string& token, std::string& error)
+{
+  long long value = 0;
+  if(binary) {
+    if(!index) return bool(is.ignore(p.bytes)) && is.gcount() == p.bytes;
+    if(!read_binary_count(is, p.bytes, p.item_signed, big_endian, value)) return false;
+  } else {
+    if(!next_ascii_token(is, token)) return false;
+    if(!index) return true;
+    const bool digits = !token.empty() && token.size() <= max_count_digits &&
+                        token.find_first_not_of("0123456789", token[0] == '-' ? 1 : 0) == std::string::npos &&
+                        token != "-";
+    if(!digits) { error = "PLY vertex index '" + token + "' is not an integer"; return false; }
+    value = std::stoll(token);
+  }
+  if(value < 0 || static_cast<unsigned long long>(value) >= vertices) {
+    error = "PLY vertex index " + std::to_string(value) + " is out of range (" + std::to_string(vertices) + " vertices)";
+    return false;
+  }
+  return true;
+}
+
+// Walks the body: every element count and every list length must fit in the bytes left, and every
+// vertex index must name one of the vertices before it.
+inline bool PLY_body(std::istream& is, unsigned long long file_size, bool binary, bool big_endian,
+                     const std::vector<PLY_element_layout>& elements, std::string& error)
+{
+  std::string token;
+  unsigned long long vertices = 0; // read so far
+  for(const PLY_element_layout& e : elements) {
+    unsigned long long least_bytes = 0; // of one element: a scalar per byte, or one token and a blank in ASCII
+    for(const PLY_property_layout& p : e.properties) least_bytes += binary ? (p.list ? p.count_bytes : p.bytes) : 2;
+    if(e.count > 0 && e.properties.empty()) { error = "PLY element '" + e.name + "' has a count but no property"; return false; }
+    if(least_bytes > 0 && e.count > (bytes_left(is, file_size) + 1) / least_bytes) {
+      error = "PLY element '" + e.name + "' count " + std::to_string(e.count) + " exceeds the file size";
+      return false;
+    }
+    for(unsigned long long i = 0; i < e.count; ++i) {
+      for(const PLY_property_layout& p : e.properties) {
+        long long n = 1; // the scalars to skip
+        if(p.list) {
+          bool ok = false;
+          if(binary) ok = read_binary_count(is, p.count_bytes, p.count_signed, big_endian, n);
+          else ok = next_ascii_token(is, token) && token.find_first_not_of("0123456789") == std::string::npos &&
+                    token.size() <= max_count_digits && (n = std::stoll(token), true);
+          if(!ok || n < 0) { error = "PLY element '" + e.name + "' has a missing or negative list length"; return false; }
+          // Checked against the whole file here (cheap); skipping the items below finds a file that ends early.
+          const unsigned long long need = binary ? static_cast<unsigned long long>(n) * p.bytes : 2 * static_cast<unsigned long long>(n);
+          if(need > file_size + 1) {
+            error = "PLY element '" + e.name + "' has a list of " + std::to_string(n) + " items, more than the file holds";
+            return false;
+          }
+        }
+        const bool index = is_vertex_index(e.name, p);
+        if(binary && !index) {
+          if(!is.ignore(static_cast<std::streamsize>(n * p.bytes)) || is.gcount() != n * p.bytes) {
+            error = "PLY file is shorter than its header says";
+            return false;
+          }
+        } else {
+          for(long long k = 0; k < n; ++k)
+            if(!PLY_scalar(is, binary, big_endian, p, index, vertices, token, error)) {
+              if(error.empty()) error = "PLY file is shorter than its header says";
+              return false;
+            }
+        }
+      }
+    }
+    if(e.name == "vertex" || e.name == "vertices") vertices += e.count;
+  }
+  return true;
+}
+
+// Opens `fname` for reading from its start, and gives its size in bytes.
+inline bool open_and_measure(const std::string& fname, std::ifstream& is, unsigned long long& file_size, std::string& error)
+{
+  is.open(fname, std::ios::binary | std::ios::ate);
+  if(!is) { error = "cannot open '" + fname + "'"; return false; }
+  file_size = static_cast<unsigned long long>(is.tellg());
+  is.seekg(0);
+  return true;
+}
+
+// The line-based layout of CGAL 5.5's ASCII OFF scanner: a comment (`#`) runs to the end of the line.
+inline bool next_OFF_line(std::istream& is, std::string& line)
+{
+  while(std::getline(is, line)) {
+    line = line.substr(0, line.find('#'));
+    if(line.find_first_not_of(" \t\r\v\f") != std::string::npos) return true;
+  }
+  return false;
+}
+
+} // namespace internal
+
+/*!
+ * \ingroup PkgFeatureLinesIO
+ * \brief checks a PLY file before \cgal 5.5's PLY readers read it.
+ *
+ * \cgal's readers trust the counts of a file: a forged element count or list length makes them
+ * allocate as much memory as the count says (gigabytes for a file of a hundred bytes) or loop for
+ * ever, and the `Surface_mesh` reader uses face indices unchecked. This function reads the header and
+ * walks the body without storing it, in time linear in the file size and constant memory, and fails if
+ * - the header is malformed: a property before any element, an element count that is not a
+ *   non-negative integer or is larger than the file, an unknown type, a list count of a non-integer type;
+ * - an element count times the least size of one element (its scalars and list lengths in a binary file,
+ *   one token per property in an ASCII one) exceeds the bytes left;
+ * - a list length is negative, or more than the bytes left can hold (`n` items of their type's size in
+ *   a binary file, `n` tokens in an ASCII one), or the file ends early;
+ * - a vertex index that the `Surface_mesh` reader uses unchecked (`vertex_indices` or `vertex_index` of
+ *   a face, `vertex1` and `vertex2` of an edge, `source` and `target` of a halfedge) is not an integer,
+ *   or is negative or not less than the number of vertices before it in the file.
+ *
+ * \param fname the name of the PLY file
+ * \param error on failure, one line that says why
+ * \return `true` if \cgal's readers can read the file with memory bounded by a multiple of its size
+ */
+inline bool check_PLY_file(const std::string& fname, std::string& error)
+{
+  std::ifstream is;
+  unsigned long long file_size = 0;
+  if(!internal::open_and_measure(fname, is, file_size, error)) return false;
+  std::string format;
+  std::vector<internal::PLY_element_layout> elements;
+  if(!internal::PLY_header(is, file_size, format, elements, error)) return false;
+  const bool binary = format != "ascii";
+  if(binary && format != "binary_little_endian" && format != "binary_big_endian") {
+    error = "unknown PLY format '" + format + "'";
+    return false;
+  }
+  return internal::PLY_body(is, file_size, binary, format == "binary_big_endian", elements, error);
+}
+
+/*!
+ * \ingroup PkgFeatureLinesIO
+ * \brief checks an OFF file before \cgal 5.5's OFF reader reads it.
+ *
+ * \cgal's OFF reader allocates the vertex and face counts of the header, and each face's vertex
+ * count, before reading them. This function fails if
+ * - the vertex or face count of the header is not a non-negative integer, or the numbers they announce
+ *   (three per vertex and one per face, each at least two bytes in an ASCII file, four in a binary one)
+ *   do not fit in the bytes left;
+ * - in an ASCII file, a face announces more vertex indices than its line holds;
+ * - in a binary file, a face announces more indices than the bytes left hold.
+ * A header that is not an OFF header is left to \cgal's reader, which rejects it.
+ *
+ * \param fname the name of the OFF file
+ * \param error on failure, one line that says why
+ * \return `true` if \cgal's reader can read the file with memory bounded by a multiple of its size
+ */
+inline bool check_OFF_file(const std::string& fname, std::string& error)
+{
+  std::ifstream is;
+  unsigned long long file_size = 0;
+  if(!internal::open_and_measure(fname, is, file_size, error)) return false;
+  std::string line;
+  if(!internal::next_OFF_line(is, line)) return true;
+  std::istringstream words(line);
+  std::string keyword, word;
+  words >> keyword;
+  if(keyword.size() < 3 || keyword.compare(keyword.size() - 3, 3, "OFF") != 0) return true;
+  const bool dimension = keyword.find('n') != std::string::npos;
+  const bool binary = (words >> word) && word == "BINARY";
+  if(binary) {
+    if(keyword != "OFF") { error = "binary " + keyword + " files are not supported"; return false; }
+    long long counts[3];
+    for(long long& c : counts)
+      if(!internal::read_binary_count(is, 4, true, true, c) || c < 0) { error = "OFF header with a missing or negative count"; return false; }
+    const unsigned long long need = 4 * (3 * static_cast<unsigned long long>(counts[0]) + static_cast<unsigned long long>(counts[1]));
+    if(need > internal::bytes_left(is, file_size)) { error = "OFF header counts exceed the file size"; return false; }
+    is.ignore(static_cast<std::streamsize>(12 * counts[0]));
+    for(long long f = 0; f < counts[1]; ++f) {
+      long long n = 0, colours = 0;
+      if(!internal::read_binary_count(is, 4, true, true, n) || n < 0 ||
+         static_cast<unsigned long long>(n) * 4 > internal::bytes_left(is, file_size)) {
+        error = "OFF face " + std::to_string(f) + " has a missing, negative or too large vertex count";
+        return false;
+      }
+      is.ignore(static_cast<std::streamsize>(4 * n));
+      if(!internal::read_binary_count(is, 4, true, true, colours) || colours < 0 || colours > 4) return true; // CGAL's error
+      is.ignore(static_cast<std::streamsize>(4 * colours));
+    }
+    return true;
+  }
+  // The counts follow the keyword on its line or on the next lines: [dimension] vertices faces [edges].
+  std::vector<std::string> counts;
+  for(std::string rest = line.substr(line.find(keyword) + keyword.size());;) {
+    std::istringstream more(rest);
+    while(counts.size() < 2u + dimension && more >> word) counts.push_back(word);
+    if(counts.size() >= 2u + dimension || !internal::next_OFF_line(is, rest)) break;
+  }
+  unsigned long long vertices = 0, faces = 0;
+  if(counts.size() < 2u + dimension || !internal::parse_header_count(counts[dimension], vertices) ||
+     !internal::parse_header_count(counts[dimension + 1], faces)) {
+    error = "OFF header without valid vertex and face counts";
+    return false;
+  }
+  const unsigned long long left = internal::bytes_left(is, file_size) + 1;
+  if(vertices > left / 6 || faces > left / 2 || 3 * vertices + faces > left / 2) {
+    error = "OFF header counts (" + std::to_string(vertices) + " vertices, " + std::to_string(faces) +
+            " faces) exceed the file size";
+    return false;
+  }
+  // The rest of the counts line is skipped by the scanner as whitespace; each vertex and face has its line.
+  for(unsigned long long v = 0; v < vertices; ++v)
+    if(!internal::next_OFF_line(is, line)) return true; // short: CGAL's error
+  for(unsigned long long f = 0; f < faces; ++f) {
+    if(!internal::next_OFF_line(is, line)) return true;
+    std::istringstream numbers(line);
+    std::vector<std::string> entries;
+    while(numbers >> word) entries.push_back(word);
+    const double n = std::strtod(entries[0].c_str(), nullptr);
+    if(!(n >= 0 && n <= double(entries.size() - 1))) {
+      error = "OFF face " + std::to_string(f) + " announces " + entries[0] + " vertices on a line of " +
+              std::to_string(entries.size() - 1) + " numbers";
+      return false;
+    }
+  }
+  return true;
+}
+
+/*!
+ * \ingroup PkgFeatureLinesIO
+ * \brief checks a mesh file before \cgal 5.5's readers read it: `check_PLY_file()` for a `.ply` file,
+ *        `check_OFF_file()` for an `.off` file (extensions in any case), nothing for other formats.
+ *
+ * \param fname the name of the mesh file
+ * \param error on failure, one line that says why
+ * \return `true` if the file passes the check of its format, or has another format
+ */
+inline bool check_mesh_file(const std::string& fname, std::string& error)
+{
+  std::string ext = fname.substr(fname.find_last_of('.') == std::string::npos ? fname.size() : fname.find_last_of('.'));
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  if(ext == ".ply") return check_PLY_file(fname, error);
+  if(ext == ".off") return check_OFF_file(fname, error);
+  return true;
+}
+
+} // namespace IO
+} // namespace Feature_lines
+} // namespace CGAL
+
+#endif // CGAL_FEATURE_LINES_IO_MESH_FILE_CHECK_H
