@@ -1,5 +1,6 @@
 // Robustness (issue #8): bad meshes, bad parameters and the tool's failures, each with its
 // documented behaviour (manual: "Robustness and bad input"), and property tests on random meshes.
+#include <CGAL/Feature_lines/IO/mesh_file_check.h>
 #include <CGAL/Feature_lines/IO/polylines.h>
 #include <CGAL/Feature_lines/detect_feature_lines.h>
 
@@ -20,7 +21,11 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <chrono>
+#include <cstdint>
 #include <cstdio>
+#include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <random>
@@ -543,6 +548,128 @@ TEST(Properties, RandomMeshesAndParametersGiveValidOrderIndependentLines)
   EXPECT_GE(with_lines, 8u) << "too few random cases produce lines to test anything";
 }
 
+// ---- the check of mesh files before CGAL reads them (IO/mesh_file_check.h) ---------------------
+
+namespace {
+
+void put_uint32(std::string& bytes, std::uint32_t x, bool big_endian)
+{
+  for(int i = 0; i < 4; ++i) bytes.push_back(char((x >> (8 * (big_endian ? 3 - i : i))) & 0xFF));
+}
+
+// A binary PLY triangle whose face list announces `list_length` indices (3 is the honest value).
+std::string binary_ply_triangle(std::uint32_t list_length, bool big_endian = false)
+{
+  std::string bytes = std::string("ply\nformat binary_") + (big_endian ? "big" : "little") +
+                      "_endian 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+                      "element face 1\nproperty list uint int vertex_indices\nend_header\n";
+  const float xyz[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+  for(float f : xyz) {
+    std::uint32_t u;
+    std::memcpy(&u, &f, 4);
+    put_uint32(bytes, u, big_endian);
+  }
+  put_uint32(bytes, list_length, big_endian);
+  for(std::uint32_t i : {0u, 1u, 2u}) put_uint32(bytes, i, big_endian);
+  return bytes;
+}
+
+std::string ascii_ply_triangle_with_list_length(const std::string& length)
+{
+  return "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+         "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n" + length + " 0 1 2\n";
+}
+
+const char* const off_triangle = "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
+
+// The file's check result and its one-line reason.
+std::pair<bool, std::string> check(const std::string& name, const std::string& content)
+{
+  const std::string path = testing::TempDir() + name;
+  std::ofstream(path, std::ios::binary) << content;
+  std::string error;
+  const bool ok = FL::IO::check_mesh_file(path, error);
+  return {ok, error};
+}
+
+// The forged files of the issue's kind: every count fits its field, none fits the file.
+std::vector<std::pair<std::string, std::string> > forged_mesh_files()
+{
+  return {{"fl_forged_list.ply", binary_ply_triangle(0xFFFFFFF0u)},
+          {"fl_forged_list_big_endian.ply", binary_ply_triangle(0xFFFFFFF0u, true)},
+          {"fl_forged_list_ascii.ply", ascii_ply_triangle_with_list_length("4000000000")},
+          {"fl_forged_face_count.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n4000000000 0 1 2\n"},
+          {"fl_forged_header.off", "OFF\n2000000000 2000000000 0\n0 0 0\n"}};
+}
+
+} // namespace
+
+TEST(MeshFileCheck, HonestFilesPass)
+{
+  for(const auto& [name, content] : std::vector<std::pair<std::string, std::string> >{
+          {"fl_honest.ply", binary_ply_triangle(3)}, {"fl_honest_big_endian.ply", binary_ply_triangle(3, true)},
+          {"fl_honest_ascii.ply", ascii_ply_triangle_with_list_length("3")}, {"fl_honest.off", off_triangle},
+          {"fl_honest_comments.off", "# c\nOFF # c\n3 1\n0\n# c\n0 0 0\n1 0 0\n0 1 0 # c\n\n3 0 1 2 255 0 0\n"},
+          {"fl_other_format.obj", "anything\n"}}) {
+    const auto [ok, error] = check(name, content);
+    EXPECT_TRUE(ok) << name << ": " << error;
+  }
+  // A binary PLY of a real mesh, as CGAL writes it.
+  Mesh m = cube(3);
+  const std::string path = testing::TempDir() + "fl_cube_binary.ply";
+  std::ofstream os(path, std::ios::binary);
+  CGAL::IO::set_binary_mode(os);
+  ASSERT_TRUE(CGAL::IO::write_PLY(os, m));
+  os.close();
+  std::string error;
+  EXPECT_TRUE(FL::IO::check_mesh_file(path, error)) << error;
+}
+
+TEST(MeshFileCheck, EveryOffAndPlyMeshOfCgalsDataSetPasses)
+{
+  const std::string dir = std::string(FEATURE_LINES_DATA_DIR) + "/meshes";
+  if(std::string(FEATURE_LINES_DATA_DIR).empty() || !std::filesystem::is_directory(dir)) GTEST_SKIP() << "no CGAL data set";
+  std::size_t checked = 0;
+  for(const auto& entry : std::filesystem::directory_iterator(dir)) {
+    const std::string ext = entry.path().extension().string();
+    if(ext != ".off" && ext != ".ply") continue;
+    std::string error;
+    EXPECT_TRUE(FL::IO::check_mesh_file(entry.path().string(), error)) << entry.path() << ": " << error;
+    ++checked;
+  }
+  EXPECT_GE(checked, 20u);
+}
+
+TEST(MeshFileCheck, ForgedCountsAndListLengthsFailWithOneLine)
+{
+  for(const auto& [name, content] : forged_mesh_files()) {
+    const auto start = std::chrono::steady_clock::now();
+    const auto [ok, error] = check(name, content);
+    EXPECT_FALSE(ok) << name;
+    EXPECT_FALSE(error.empty()) << name;
+    EXPECT_EQ(error.find('\n'), std::string::npos) << name;
+    EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 1.) << name;
+  }
+}
+
+TEST(MeshFileCheck, TruncatedAndMalformedFilesFail)
+{
+  const std::string honest = binary_ply_triangle(3);
+  for(const auto& [name, content] : std::vector<std::pair<std::string, std::string> >{
+          {"fl_short.ply", honest.substr(0, honest.size() - 2)},
+          {"fl_short_ascii.ply", ascii_ply_triangle_with_list_length("5")},
+          {"fl_negative_list.ply", ascii_ply_triangle_with_list_length("-3")},
+          {"fl_unknown_type.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty quad x\nend_header\n0\n"},
+          {"fl_float_count.ply", "ply\nformat ascii 1.0\nelement face 1\nproperty list float int v\nend_header\n1 0\n"},
+          {"fl_no_end.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\n"},
+          {"fl_negative_header.off", "OFF\n-3 1 0\n0 0 0\n"},
+          {"fl_short_face.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n4 0 1 2\n"}}) {
+    const auto [ok, error] = check(name, content);
+    EXPECT_FALSE(ok) << name;
+    EXPECT_FALSE(error.empty()) << name;
+  }
+}
+
 // ---- the command-line tool ---------------------------------------------------------------------
 
 #ifdef FEATURE_LINES_TOOL
@@ -556,12 +683,14 @@ struct Tool_run
   std::vector<std::string> stderr_lines;
 };
 
-Tool_run run_tool(const std::string& input, const std::string& output, const std::string& options = "")
+// `shell_prefix` runs before the tool in the same shell (resource limits, environment).
+Tool_run run_tool(const std::string& input, const std::string& output, const std::string& options = "",
+                  const std::string& shell_prefix = "")
 {
   // One file per test: ctest runs the tests of this file in parallel processes.
   const std::string err = testing::TempDir() + "fl_rob_stderr_" +
                           testing::UnitTest::GetInstance()->current_test_info()->name() + ".txt";
-  const int status = std::system((std::string(FEATURE_LINES_TOOL) + " " + input + " -o " + output + " --quiet " +
+  const int status = std::system((shell_prefix + std::string(FEATURE_LINES_TOOL) + " " + input + " -o " + output + " --quiet " +
                                   options + " 2> " + err + " > /dev/null").c_str());
   Tool_run r;
   if(WIFEXITED(status)) r.exit_code = WEXITSTATUS(status);
@@ -603,6 +732,10 @@ TEST(Tool, BadInputsGiveOneLineAndExitOneAndNoOutput)
       // Found by the fuzzer: CGAL 5.5's Surface_mesh PLY reader does not check face indices.
       {"fl_rob_index_big.ply", ply_triangle("0 1 70000")},
       {"fl_rob_index_negative.ply", ply_triangle("0 -1 2")},
+      // Its edge reader does not check vertex1 and vertex2 either.
+      {"fl_rob_edge_index.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                                "property float z\nelement face 1\nproperty list uchar int vertex_indices\nelement edge 1\n"
+                                "property int vertex1\nproperty int vertex2\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n0 9\n"},
       {"fl_rob_property_first.ply", "ply\nformat ascii 1.0\nproperty float x\nelement vertex 1\nend_header\n0\n"},
       {"fl_rob_count_negative.ply", "ply\nformat ascii 1.0\nelement vertex -1\nproperty float x\nend_header\n0\n"},
       {"fl_rob_count_huge.ply", "ply\nformat ascii 1.0\nelement vertex 99999999\nproperty float x\nend_header\n0\n"},
@@ -617,6 +750,41 @@ TEST(Tool, BadInputsGiveOneLineAndExitOneAndNoOutput)
     EXPECT_FALSE(exists(out)) << name;
     EXPECT_FALSE(exists(out + ".tmp")) << name;
   }
+}
+
+// Limits of the tool's run on a forged file: a regression fails the test instead of taking the machine.
+constexpr unsigned long long forged_run_memory_kib = 4000000; // ulimit -v, in KiB
+constexpr int forged_run_cpu_seconds = 60;                  // ulimit -t
+constexpr double forged_run_max_seconds = 10.;               // wall clock (sanitizer builds included)
+
+TEST(Tool, ForgedCountsFailAtOnceWithOneLineUnderAMemoryLimit)
+{
+#if defined(__SANITIZE_ADDRESS__)
+  // AddressSanitizer reserves terabytes of address space: limit the resident memory instead.
+  const std::string limits = "ulimit -t " + std::to_string(forged_run_cpu_seconds) +
+                             "; ASAN_OPTIONS=\"$ASAN_OPTIONS:hard_rss_limit_mb=" +
+                             std::to_string(forged_run_memory_kib / 1024) + ":allocator_may_return_null=1\" ";
+#else
+  const std::string limits = "ulimit -v " + std::to_string(forged_run_memory_kib) + "; ulimit -t " +
+                             std::to_string(forged_run_cpu_seconds) + "; ";
+#endif
+  const std::string out = testing::TempDir() + "fl_rob_forged.polylines.txt";
+  for(const auto& [name, content] : forged_mesh_files()) {
+    std::remove(out.c_str());
+    const auto start = std::chrono::steady_clock::now();
+    const Tool_run r = run_tool(write_file(name, content), out, "", limits);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    EXPECT_EQ(r.exit_code, 1) << name;
+    EXPECT_LT(seconds, forged_run_max_seconds) << name;
+    ASSERT_EQ(r.stderr_lines.size(), 1u) << name;
+    // The check's reason, not an allocation failure of CGAL's reader.
+    EXPECT_NE(r.stderr_lines[0].find(name), std::string::npos) << r.stderr_lines[0];
+    EXPECT_EQ(r.stderr_lines[0].find("alloc"), std::string::npos) << r.stderr_lines[0];
+    EXPECT_FALSE(exists(out)) << name;
+  }
+  // The honest binary triangle is read (one triangle: no line, but no error either).
+  const Tool_run honest = run_tool(write_file("fl_rob_honest_binary.ply", binary_ply_triangle(3)), out, "", limits);
+  EXPECT_EQ(honest.exit_code, 0) << (honest.stderr_lines.empty() ? "" : honest.stderr_lines[0]);
 }
 
 TEST(Tool, BadParameterValuesGiveOneLineAndLeaveAnOldOutputUntouched)

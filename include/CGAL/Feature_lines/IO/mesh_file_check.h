@@ -14,6 +14,7 @@
 #include <cstdint>
 #include <cstdlib>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <sstream>
 #include <string>
@@ -239,14 +240,29 @@ inline bool open_and_measure(const std::string& fname, std::ifstream& is, unsign
   return true;
 }
 
-// The line-based layout of CGAL 5.5's ASCII OFF scanner: a comment (`#`) runs to the end of the line.
+// As CGAL 5.5's OFF scanner: skips blanks and comments (`#` to the end of the line).
+inline void skip_OFF_comments(std::istream& is)
+{
+  for(int c = is.peek(); c != std::char_traits<char>::eof(); c = is.peek()) {
+    if(c == '#') {
+      std::string comment;
+      std::getline(is, comment);
+    } else if(std::isspace(c)) {
+      is.get();
+    } else {
+      return;
+    }
+  }
+}
+
+// As CGAL 5.5's OFF scanner reads a vertex or a face: blanks and comments skipped, then one line,
+// without its trailing comment.
 inline bool next_OFF_line(std::istream& is, std::string& line)
 {
-  while(std::getline(is, line)) {
-    line = line.substr(0, line.find('#'));
-    if(line.find_first_not_of(" \t\r\v\f") != std::string::npos) return true;
-  }
-  return false;
+  skip_OFF_comments(is);
+  if(!std::getline(is, line)) return false;
+  line = line.substr(0, line.find('#'));
+  return true;
 }
 
 } // namespace internal
@@ -295,9 +311,9 @@ inline bool check_PLY_file(const std::string& fname, std::string& error)
  *
  * \cgal's OFF reader allocates the vertex and face counts of the header, and each face's vertex
  * count, before reading them. This function fails if
- * - the vertex or face count of the header is not a non-negative integer, or the numbers they announce
- *   (three per vertex and one per face, each at least two bytes in an ASCII file, four in a binary one)
- *   do not fit in the bytes left;
+ * - the header's counts are missing, or its vertex or face count is negative or beyond `int`, or the
+ *   numbers they announce (three per vertex and one per face, each at least two bytes in an ASCII file,
+ *   four in a binary one) do not fit in the bytes left;
  * - in an ASCII file, a face announces more vertex indices than its line holds;
  * - in a binary file, a face announces more indices than the bytes left hold.
  * A header that is not an OFF header is left to \cgal's reader, which rejects it.
@@ -311,16 +327,15 @@ inline bool check_OFF_file(const std::string& fname, std::string& error)
   std::ifstream is;
   unsigned long long file_size = 0;
   if(!internal::open_and_measure(fname, is, file_size, error)) return false;
-  std::string line;
-  if(!internal::next_OFF_line(is, line)) return true;
-  std::istringstream words(line);
-  std::string keyword, word;
-  words >> keyword;
-  if(keyword.size() < 3 || keyword.compare(keyword.size() - 3, 3, "OFF") != 0) return true;
+  std::string keyword, word, line;
+  internal::skip_OFF_comments(is);
+  if(!(is >> keyword) || keyword.size() < 3 || keyword.compare(keyword.size() - 3, 3, "OFF") != 0) return true;
   const bool dimension = keyword.find('n') != std::string::npos;
-  const bool binary = (words >> word) && word == "BINARY";
-  if(binary) {
+  internal::skip_OFF_comments(is);
+  if(!std::isdigit(is.peek()) && !dimension) {
+    if(!(is >> word) || word != "BINARY") { error = "OFF header without valid vertex, face and edge counts"; return false; }
     if(keyword != "OFF") { error = "binary " + keyword + " files are not supported"; return false; }
+    std::getline(is, line);
     long long counts[3];
     for(long long& c : counts)
       if(!internal::read_binary_count(is, 4, true, true, c) || c < 0) { error = "OFF header with a missing or negative count"; return false; }
@@ -340,35 +355,29 @@ inline bool check_OFF_file(const std::string& fname, std::string& error)
     }
     return true;
   }
-  // The counts follow the keyword on its line or on the next lines: [dimension] vertices faces [edges].
-  std::vector<std::string> counts;
-  for(std::string rest = line.substr(line.find(keyword) + keyword.size());;) {
-    std::istringstream more(rest);
-    while(counts.size() < 2u + dimension && more >> word) counts.push_back(word);
-    if(counts.size() >= 2u + dimension || !internal::next_OFF_line(is, rest)) break;
-  }
-  unsigned long long vertices = 0, faces = 0;
-  if(counts.size() < 2u + dimension || !internal::parse_header_count(counts[dimension], vertices) ||
-     !internal::parse_header_count(counts[dimension + 1], faces)) {
-    error = "OFF header without valid vertex and face counts";
+  // [dimension] vertices faces edges, read as CGAL's header reads them (edges only for OFF, not SKEL).
+  long long counts[4] = {0, 0, 0, 0};
+  for(int i = 0; i < 3 + dimension; ++i) is >> counts[i];
+  const long long vertices = counts[dimension], faces = counts[dimension + 1];
+  if(!is || vertices < 0 || faces < 0 || vertices > std::numeric_limits<int>::max() || faces > std::numeric_limits<int>::max()) {
+    error = "OFF header without valid vertex, face and edge counts";
     return false;
   }
   const unsigned long long left = internal::bytes_left(is, file_size) + 1;
-  if(vertices > left / 6 || faces > left / 2 || 3 * vertices + faces > left / 2) {
+  if(static_cast<unsigned long long>(3 * vertices + faces) > left / 2) {
     error = "OFF header counts (" + std::to_string(vertices) + " vertices, " + std::to_string(faces) +
             " faces) exceed the file size";
     return false;
   }
-  // The rest of the counts line is skipped by the scanner as whitespace; each vertex and face has its line.
-  for(unsigned long long v = 0; v < vertices; ++v)
+  for(long long v = 0; v < vertices; ++v)
     if(!internal::next_OFF_line(is, line)) return true; // short: CGAL's error
-  for(unsigned long long f = 0; f < faces; ++f) {
+  for(long long f = 0; f < faces; ++f) {
     if(!internal::next_OFF_line(is, line)) return true;
     std::istringstream numbers(line);
     std::vector<std::string> entries;
     while(numbers >> word) entries.push_back(word);
-    const double n = std::strtod(entries[0].c_str(), nullptr);
-    if(!(n >= 0 && n <= double(entries.size() - 1))) {
+    const double n = entries.empty() ? 0. : std::strtod(entries[0].c_str(), nullptr);
+    if(!(n >= 0 && n < double(entries.size()))) {
       error = "OFF face " + std::to_string(f) + " announces " + entries[0] + " vertices on a line of " +
               std::to_string(entries.size() - 1) + " numbers";
       return false;
