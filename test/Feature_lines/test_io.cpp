@@ -67,10 +67,12 @@ std::vector<std::vector<P>> hard_polylines()
 
 std::string temp_file(const std::string& name) { return ::testing::TempDir() + "feature_lines_test_io_" + name; }
 
-bool read_string(const std::string& text, Polylines& out)
+typedef bool (*Stream_reader)(std::istream&, Polylines&);
+
+bool read_string(const std::string& text, Polylines& out, Stream_reader read = FLIO::read_polylines<Point>)
 {
   std::istringstream is(text);
-  return FLIO::read_polylines(is, out);
+  return read(is, out);
 }
 
 } // namespace
@@ -473,8 +475,7 @@ std::string written(const Line_format_case& format, const Polylines& in, int pre
 
 bool read_text(const Line_format_case& format, const std::string& text, Polylines& out)
 {
-  std::istringstream is(text);
-  return format.read(is, out);
+  return read_string(text, out, format.read);
 }
 
 std::size_t count_lines_starting_with(const std::string& text, const std::string& start)
@@ -604,9 +605,9 @@ TEST(LinesFormat, AFailedWriteLeavesAnExistingFileAndNoTemporary)
 TEST(ReadOBJLines, ReadsRelativeAndSlashIndicesAndSkipsOtherElements)
 {
   Polylines out;
-  std::istringstream is("# a mesh with lines\nv 0 0 0\nv 1 0 0 0.5 0.5 0.5\nvn 0 0 1\nf 1 2 1\n"
-                        "v 1 1 0\ng lines\nl -3 -2/2 -1\nl 3 1\n");
-  ASSERT_TRUE(FLIO::read_OBJ_lines(is, out));
+  ASSERT_TRUE(read_string("# a mesh with lines\nv 0 0 0\nv 1 0 0 0.5 0.5 0.5\nvn 0 0 1\nf 1 2 1\n"
+                        "v 1 1 0\ng lines\nl -3 -2/2 -1\nl 3 1\n",
+                          out, FLIO::read_OBJ_lines<Point>));
   ASSERT_EQ(out.size(), 2u);
   EXPECT_EQ(out[0], (std::vector<Point>{Point(0, 0, 0), Point(1, 0, 0), Point(1, 1, 0)}));
   EXPECT_EQ(out[1], (std::vector<Point>{Point(1, 1, 0), Point(0, 0, 0)}));
@@ -618,20 +619,19 @@ TEST(ReadOBJLines, RejectsBadIndicesAndVertices)
                          "v 0 0 0\nv 1 0 0\nl -3 1\n", "v 0 0 0\nv 1 0 0\nl 1 x\n", "v 0 0\nl 1 1\n",
                          "v 0 nan 0\nv 1 0 0\nl 1 2\n"}) {
     Polylines out;
-    std::istringstream is(bad);
-    EXPECT_FALSE(FLIO::read_OBJ_lines(is, out)) << bad;
+    EXPECT_FALSE(read_string(bad, out, FLIO::read_OBJ_lines<Point>)) << bad;
   }
 }
 
 TEST(ReadPLYLines, ChainsEdgesInFileOrderAndSkipsOtherElements)
 {
   Polylines out;
-  std::istringstream is("ply\nformat ascii 1.0\ncomment other tool\nelement vertex 4\nproperty float x\n"
+  ASSERT_TRUE(read_string("ply\nformat ascii 1.0\ncomment other tool\nelement vertex 4\nproperty float x\n"
                         "property uchar red\nproperty float y\nproperty float z\nelement face 1\n"
                         "property list uchar int vertex_indices\nelement edge 4\nproperty int vertex1\n"
                         "property int vertex2\nproperty uchar green\nend_header\n"
-                        "0 9 0 0\n1 9 0 0\n1 9 1 0\n0 9 1 0\n3 0 1 2\n0 1 7\n1 2 7\n3 2 7\n1 3 7\n");
-  ASSERT_TRUE(FLIO::read_PLY_lines(is, out));
+                        "0 9 0 0\n1 9 0 0\n1 9 1 0\n0 9 1 0\n3 0 1 2\n0 1 7\n1 2 7\n3 2 7\n1 3 7\n",
+                          out, FLIO::read_PLY_lines<Point>));
   ASSERT_EQ(out.size(), 3u); // 0-1-2, then 3-2 (does not start at 2), then 1-3 (does not start at 2)
   EXPECT_EQ(out[0], (std::vector<Point>{Point(0, 0, 0), Point(1, 0, 0), Point(1, 1, 0)}));
   EXPECT_EQ(out[1], (std::vector<Point>{Point(0, 1, 0), Point(1, 1, 0)}));
@@ -641,10 +641,10 @@ TEST(ReadPLYLines, ChainsEdgesInFileOrderAndSkipsOtherElements)
 TEST(ReadPLYLines, AnEdgeBackToTheFirstVertexClosesTheChain)
 {
   Polylines out;
-  std::istringstream is("ply\nformat ascii 1.0\nelement vertex 3\nproperty double x\nproperty double y\n"
+  ASSERT_TRUE(read_string("ply\nformat ascii 1.0\nelement vertex 3\nproperty double x\nproperty double y\n"
                         "property double z\nelement edge 4\nproperty int vertex1\nproperty int vertex2\nend_header\n"
-                        "0 0 0\n1 0 0\n1 1 0\n0 1\n1 2\n2 0\n0 1\n");
-  ASSERT_TRUE(FLIO::read_PLY_lines(is, out));
+                        "0 0 0\n1 0 0\n1 1 0\n0 1\n1 2\n2 0\n0 1\n",
+                          out, FLIO::read_PLY_lines<Point>));
   ASSERT_EQ(out.size(), 2u); // the loop 0-1-2-0, then 0-1 starts anew although it begins where the loop ends
   EXPECT_EQ(out[0].size(), 4u);
   EXPECT_EQ(out[0].front(), out[0].back());
@@ -664,18 +664,17 @@ TEST(ReadPLYLines, RejectsBinaryFilesBadHeadersAndBadIndices)
                                "ply\nformat ascii 1.0\nelement thing 1000000000000\n" + vertices + edge + "0 1\n",
                                std::string("ply\n") + vertices + edge + "0 1\n"}) {
     Polylines out;
-    std::istringstream is(bad);
-    EXPECT_FALSE(FLIO::read_PLY_lines(is, out)) << bad;
+    EXPECT_FALSE(read_string(bad, out, FLIO::read_PLY_lines<Point>)) << bad;
   }
 }
 
 TEST(ReadVTKLines, SkipsOtherCellsAndStopsAtAttributes)
 {
   Polylines out;
-  std::istringstream is("# vtk DataFile Version 2.0\nfrom elsewhere\nASCII\nDATASET POLYDATA\nPOINTS 3 float\n"
+  ASSERT_TRUE(read_string("# vtk DataFile Version 2.0\nfrom elsewhere\nASCII\nDATASET POLYDATA\nPOINTS 3 float\n"
                         "0 0 0 1 0 0\n1 1 0\nVERTICES 1 2\n1 0\nLINES 2 7\n3 0 1 2\n2 2 0\nPOLYGONS 1 4 3 0 1 2\n"
-                        "POINT_DATA 3\nSCALARS s float 1\nLOOKUP_TABLE default\n0 1 2\n");
-  ASSERT_TRUE(FLIO::read_VTK_lines(is, out));
+                        "POINT_DATA 3\nSCALARS s float 1\nLOOKUP_TABLE default\n0 1 2\n",
+                          out, FLIO::read_VTK_lines<Point>));
   ASSERT_EQ(out.size(), 2u);
   EXPECT_EQ(out[0], (std::vector<Point>{Point(0, 0, 0), Point(1, 0, 0), Point(1, 1, 0)}));
   EXPECT_EQ(out[1], (std::vector<Point>{Point(1, 1, 0), Point(0, 0, 0)}));
@@ -695,7 +694,6 @@ TEST(ReadVTKLines, RejectsBinaryOtherDatasetsVersion5AndBadCells)
                                head + "ASCII\nDATASET POLYDATA\nPOINTS 2 double\n0 0 0 1 0 inf\nLINES 1 3\n2 0 1\n",
                                "# not vtk\nt\nASCII\n" + points + "LINES 1 3\n2 0 1\n"}) {
     Polylines out;
-    std::istringstream is(bad);
-    EXPECT_FALSE(FLIO::read_VTK_lines(is, out)) << bad;
+    EXPECT_FALSE(read_string(bad, out, FLIO::read_VTK_lines<Point>)) << bad;
   }
 }
