@@ -45,3 +45,11 @@ if(TARGET OpenMeshCore)
 endif()
 # The generic mesh types are two translation units (compile memory).
 target_sources(test_generic_meshes PRIVATE generic_meshes_polyhedron_and_lcc.cpp)
+# VTK's own readers open the tool's .obj, .ply and .vtk outputs (Debian's python3-vtk9 is built for
+# /usr/bin/python3); skipped (77) where VTK's Python modules are absent.
+find_program(FEATURE_LINES_SYSTEM_PYTHON python3 HINTS /usr/bin)
+if(FEATURE_LINES_SYSTEM_PYTHON)
+  add_test(NAME tool_outputs_open_in_vtk
+           COMMAND ${FEATURE_LINES_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/vtk_readers.py $<TARGET_FILE:feature_lines>)
+  set_tests_properties(tool_outputs_open_in_vtk PROPERTIES SKIP_RETURN_CODE 77 LABELS unit)
+endif()
