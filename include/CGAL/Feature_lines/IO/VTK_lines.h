@@ -86,6 +86,9 @@ bool write_VTK_lines(std::ostream& os, const PolylineRange& polylines, int preci
 /*!
  * \ingroup PkgFeatureLinesIO
  * \brief writes polylines to a legacy VTK file; same as the stream overload.
+ * \param fname the path of the file
+ * \param polylines the polylines to write
+ * \param precision the number of significant digits of each coordinate, clamped to [1, 17]
  *
  * If the polylines cannot be written, the file is neither created nor truncated.
  * \return `true` if the file could be opened and every polyline was written
@@ -152,6 +155,8 @@ bool read_VTK_lines(std::istream& is, std::vector<std::vector<Point> >& polyline
 /*!
  * \ingroup PkgFeatureLinesIO
  * \brief reads the `LINES` cells of a legacy VTK file; same as the stream overload.
+ * \param fname the path of the file
+ * \param polylines on success, the polylines read (its previous content is replaced); on failure, unchanged
  * \return `true` if the file could be opened and read without error
  */
 template <class Point>

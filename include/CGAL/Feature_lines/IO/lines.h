@@ -37,6 +37,8 @@ enum class Lines_format
 /*!
  * \ingroup PkgFeatureLinesIO
  * \brief the format named by the extension of `fname`, ignoring case: `.polylines.txt`, `.obj`, `.ply` or `.vtk`.
+ * \param fname the path of a lines file
+ * \return its format
  * \throws std::invalid_argument for any other extension, with a message that names the file and the
  *         extensions accepted
  */
