@@ -1,4 +1,5 @@
 // detect_feature_lines: the whole pipeline on meshes with known feature lines.
+#include <CGAL/Feature_lines/IO/lines.h>
 #include <CGAL/Feature_lines/IO/polylines.h>
 #include <CGAL/Feature_lines/detect_feature_lines.h>
 
@@ -17,6 +18,8 @@
 #include <map>
 #include <fstream>
 #include <set>
+#include <sstream>
+#include <sys/wait.h>
 
 #include "cad_meshes.h"
 #include "quality_metrics.h"
@@ -540,4 +543,30 @@ TEST(Tool, DrawsTheVisibleLinesAsSvgAndFailsCleanlyOnABadSvgPath)
   EXPECT_NE(std::system((tool + " " + dir + "fl_svg_cube.off -o " + bad_out + " --svg " + svg +
                          " --svg-style nope --quiet 2>/dev/null").c_str()), 0);
 }
+
+TEST(Tool, WritesTheLinesInTheFormatOfTheOutputExtension)
+{
+  Mesh m = test_meshes::to_mesh<Mesh>(cad_meshes::irregular_cube(10).soup);
+  const std::string dir = testing::TempDir(), tool = FEATURE_LINES_TOOL, in = dir + "fl_formats_cube.off";
+  ASSERT_TRUE(CGAL::IO::write_polygon_mesh(in, m, CGAL::parameters::stream_precision(17)));
+  ASSERT_EQ(std::system((tool + " " + in + " -o " + dir + "fl_formats.polylines.txt --quiet").c_str()), 0);
+  Lines reference;
+  ASSERT_TRUE(FL::IO::read_polylines(dir + "fl_formats.polylines.txt", reference));
+  ASSERT_GE(reference.size(), 12u); // the cube's creases, split at corners
+  for(const std::string ext : {".obj", ".ply", ".vtk", ".OBJ"}) {
+    const std::string out = dir + "fl_formats" + ext;
+    std::remove(out.c_str());
+    ASSERT_EQ(std::system((tool + " " + in + " -o " + out + " --quiet").c_str()), 0) << ext;
+    Lines read;
+    ASSERT_TRUE(FL::IO::read_lines(out, read)) << ext;
+    EXPECT_EQ(read, reference) << ext; // the same points, closed lines closed
+  }
+  // An unknown extension is a usage error before any work, and nothing is written.
+  const std::string bad = dir + "fl_formats.stl";
+  std::remove(bad.c_str());
+  EXPECT_EQ(WEXITSTATUS(std::system((tool + " " + in + " -o " + bad + " --quiet 2>/dev/null").c_str())), 2);
+  EXPECT_FALSE(std::ifstream(bad).good());
+  EXPECT_EQ(WEXITSTATUS(std::system((tool + " " + in + " --canyon-out " + dir + "z.off --quiet 2>/dev/null").c_str())), 2);
+}
+
 #endif
