@@ -662,6 +662,14 @@ TEST(MeshFileCheck, TruncatedAndMalformedFilesFail)
           {"fl_unknown_type.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty quad x\nend_header\n0\n"},
           {"fl_float_count.ply", "ply\nformat ascii 1.0\nelement face 1\nproperty list float int v\nend_header\n1 0\n"},
           {"fl_no_end.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\n"},
+          // Faces without a list of 32-bit vertex indices (CGAL's reader reads them through an uninitialized
+          // flag; found by the fuzzer).
+          {"fl_face_without_indices.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                                          "property float z\nelement face 1\nproperty list uchar int verdex_indices\n"
+                                          "end_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"},
+          {"fl_face_short_indices.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                                        "property float z\nelement face 1\nproperty list uchar short vertex_indices\n"
+                                        "end_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"},
           {"fl_negative_header.off", "OFF\n-3 1 0\n0 0 0\n"},
           {"fl_short_face.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n4 0 1 2\n"}}) {
     const auto [ok, error] = check(name, content);

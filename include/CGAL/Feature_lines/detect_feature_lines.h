@@ -120,7 +120,7 @@ PolylineOutputIterator detect_feature_lines(const TriangleMesh& tm, PolylineOutp
            : internal::regime_lines(internal::Input_surface(input), input, analysis, settings, np, timings);
 
   double length = 0.;
-  out = internal::write_polylines<typename GT::Point_3>(lines, out, length);
+  internal::write_polylines<typename GT::Point_3>(lines, out, length);
   if(settings.verbose)
     internal::report(analysis, timings, fine ? fine->geometry().number_of_vertices() : 0, lines.size(), length);
   return out;

@@ -117,7 +117,18 @@ inline bool PLY_header(std::istream& is, unsigned long long file_size, std::stri
     std::istringstream words(line);
     keyword.clear();
     words >> keyword;
-    if(keyword == "end_header") return true;
+    if(keyword == "end_header") {
+      // Surface_mesh's reader takes a face's vertices from a list `vertex_indices` (or `vertex_index`) of
+      // 32-bit integers, and reads faces without one from an uninitialized flag.
+      for(const PLY_element_layout& e : elements)
+        if((e.name == "face" || e.name == "faces") && e.count > 0 &&
+           std::none_of(e.properties.begin(), e.properties.end(),
+                        [&](const PLY_property_layout& p) { return is_vertex_index(e.name, p) && p.bytes == 4; })) {
+          error = "PLY element '" + e.name + "' has no list 'vertex_indices' of 32-bit integers";
+          return false;
+        }
+      return true;
+    }
     if(keyword == "format") words >> format;
     if(keyword == "element") {
       std::string name, count;

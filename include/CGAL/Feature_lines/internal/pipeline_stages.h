@@ -123,9 +123,10 @@ std::vector<std::vector<Vec3> > regime_lines(const Surface& surface, const Input
   return lines;
 }
 
-/// Writes `lines` to `out` as polylines of `Point`; returns the iterator and adds their length to `length`.
+/// Writes `lines` to `out` as polylines of `Point` and adds their length to `length`. `out` is advanced in
+/// place: output iterators such as `boost::function_output_iterator` over a lambda cannot be assigned.
 template <class Point, class PolylineOutputIterator>
-PolylineOutputIterator write_polylines(const std::vector<std::vector<Vec3> >& lines, PolylineOutputIterator out, double& length)
+void write_polylines(const std::vector<std::vector<Vec3> >& lines, PolylineOutputIterator& out, double& length)
 {
   for(const auto& line : lines) {
     std::vector<Point> polyline;
@@ -136,7 +137,6 @@ PolylineOutputIterator write_polylines(const std::vector<std::vector<Vec3> >& li
     }
     *out++ = std::move(polyline);
   }
-  return out;
 }
 
 /// The `verbose` summary; `refined_vertices` is 0 where the stages ran on the input.
