@@ -667,9 +667,23 @@ TEST(MeshFileCheck, TruncatedAndMalformedFilesFail)
           {"fl_face_without_indices.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
                                           "property float z\nelement face 1\nproperty list uchar int verdex_indices\n"
                                           "end_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"},
+          {"fl_edges_without_faces.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                                         "property float z\nelement edge 1\nproperty int vertex1\nproperty int vertex2\n"
+                                         "end_header\n0 0 0\n1 0 0\n0 1 0\n0 1\n"},
+          {"fl_edges_of_another_type.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                                           "property float z\nelement face 1\nproperty list uchar int vertex_indices\n"
+                                           "element edge 1\nproperty uint vertex1\nproperty uint vertex2\n"
+                                           "end_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n0 1\n"},
           {"fl_face_short_indices.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
                                         "property float z\nelement face 1\nproperty list uchar short vertex_indices\n"
                                         "end_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"},
+          {"fl_edges_without_faces.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                                         "property float z\nelement edge 1\nproperty int vertex1\nproperty int vertex2\n"
+                                         "end_header\n0 0 0\n1 0 0\n0 1 0\n0 1\n"},
+          {"fl_edges_of_another_type.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                                           "property float z\nelement face 1\nproperty list uchar int vertex_indices\n"
+                                           "element edge 1\nproperty uint vertex1\nproperty uint vertex2\n"
+                                           "end_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n0 1\n"},
           {"fl_negative_header.off", "OFF\n-3 1 0\n0 0 0\n"},
           {"fl_short_face.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n4 0 1 2\n"}}) {
     const auto [ok, error] = check(name, content);

@@ -119,14 +119,25 @@ inline bool PLY_header(std::istream& is, unsigned long long file_size, std::stri
     words >> keyword;
     if(keyword == "end_header") {
       // Surface_mesh's reader takes a face's vertices from a list `vertex_indices` (or `vertex_index`) of
-      // 32-bit integers, and reads faces without one from an uninitialized flag.
-      for(const PLY_element_layout& e : elements)
-        if((e.name == "face" || e.name == "faces") && e.count > 0 &&
-           std::none_of(e.properties.begin(), e.properties.end(),
-                        [&](const PLY_property_layout& p) { return is_vertex_index(e.name, p) && p.bytes == 4; })) {
+      // 32-bit integers, and the vertices of edges and halfedges as integers of that list's type; it
+      // reads both through a flag that only such a list of an earlier face element sets.
+      const PLY_property_layout* face_index = nullptr;
+      for(const PLY_element_layout& e : elements) {
+        if(e.count == 0) continue;
+        for(const PLY_property_layout& p : e.properties) {
+          if(!is_vertex_index(e.name, p)) continue;
+          if(p.list && p.bytes == 4) face_index = &p;
+          else if(p.list || !face_index || p.bytes != 4 || !p.item_integer || p.item_signed != face_index->item_signed) {
+            error = "PLY element '" + e.name + "' has vertex indices '" + p.name + "' that are not 32-bit integers" +
+                    (p.list ? std::string() : " of the type of an earlier face list");
+            return false;
+          }
+        }
+        if((e.name == "face" || e.name == "faces") && !face_index) {
           error = "PLY element '" + e.name + "' has no list 'vertex_indices' of 32-bit integers";
           return false;
         }
+      }
       return true;
     }
     if(keyword == "format") words >> format;
