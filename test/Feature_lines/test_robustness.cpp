@@ -670,6 +670,9 @@ TEST(MeshFileCheck, TruncatedAndMalformedFilesFail)
           {"fl_edges_without_faces.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
                                          "property float z\nelement edge 1\nproperty int vertex1\nproperty int vertex2\n"
                                          "end_header\n0 0 0\n1 0 0\n0 1 0\n0 1\n"},
+          {"fl_edges_without_indices.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                                           "property float z\nelement edge 1\nproperty int weight\n"
+                                           "end_header\n0 0 0\n1 0 0\n0 1 0\n7\n"},
           {"fl_edges_of_another_type.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
                                            "property float z\nelement face 1\nproperty list uchar int vertex_indices\n"
                                            "element edge 1\nproperty uint vertex1\nproperty uint vertex2\n"
@@ -680,6 +683,9 @@ TEST(MeshFileCheck, TruncatedAndMalformedFilesFail)
           {"fl_edges_without_faces.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
                                          "property float z\nelement edge 1\nproperty int vertex1\nproperty int vertex2\n"
                                          "end_header\n0 0 0\n1 0 0\n0 1 0\n0 1\n"},
+          {"fl_edges_without_indices.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                                           "property float z\nelement edge 1\nproperty int weight\n"
+                                           "end_header\n0 0 0\n1 0 0\n0 1 0\n7\n"},
           {"fl_edges_of_another_type.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
                                            "property float z\nelement face 1\nproperty list uchar int vertex_indices\n"
                                            "element edge 1\nproperty uint vertex1\nproperty uint vertex2\n"

@@ -137,6 +137,10 @@ inline bool PLY_header(std::istream& is, unsigned long long file_size, std::stri
           error = "PLY element '" + e.name + "' has no list 'vertex_indices' of 32-bit integers";
           return false;
         }
+        if((e.name == "edge" || e.name == "halfedge") && !face_index) {
+          error = "PLY element '" + e.name + "' before any face element with a list 'vertex_indices'";
+          return false;
+        }
       }
       return true;
     }
