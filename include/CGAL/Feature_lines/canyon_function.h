@@ -132,6 +132,15 @@ void write_rows(const Geometry& g, const Values& values, VertexMap map)
 // 10 steps of Δt = 0.002 (Canyon_parameters): see there.
 constexpr unsigned default_number_of_iterations = 10;
 
+/// The `convergence_tolerance` of `np`, checked (>= 0; default 0: all iterations).
+template <class NP>
+double convergence_tolerance(const NP& np)
+{
+  const double tol = parameters::choose_parameter(parameters::get_parameter(np, internal_np::convergence_tolerance), 0.);
+  if(!(tol >= 0)) throw std::invalid_argument("CGAL::Feature_lines: convergence_tolerance must be >= 0");
+  return tol;
+}
+
 // Runs the iterations until number_of_iterations, the tolerance on max|Δz|, or the visitor stops.
 template <class AT, class NP>
 void iterate(AT& at, const NP& np)
@@ -139,8 +148,7 @@ void iterate(AT& at, const NP& np)
   using parameters::choose_parameter;
   using parameters::get_parameter;
   const unsigned n = choose_parameter(get_parameter(np, CGAL::internal_np::number_of_iterations), default_number_of_iterations);
-  const double tol = choose_parameter(get_parameter(np, internal_np::convergence_tolerance), 0.);
-  if(!(tol >= 0)) throw std::invalid_argument("CGAL::Feature_lines: convergence_tolerance must be >= 0");
+  const double tol = convergence_tolerance(np);
   auto visitor = choose_parameter(get_parameter(np, CGAL::internal_np::visitor),
                                   [](std::size_t, double) { return true; });
   for(unsigned k = 0; k < n; ++k) {

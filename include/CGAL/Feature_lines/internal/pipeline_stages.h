@@ -50,6 +50,9 @@ Pipeline_settings pipeline_settings(const NP& np)
   s.valley = valley_options_from_parameters(np, normals ? default_contrast_threshold : 0.);
   check_valley_options(s.valley, "detect_feature_lines");
   s.canyon = canyon_parameters(np);
+  // Checked here as well as where they are read: clean coarse input may need no canyon solve.
+  measure_scale(np);
+  convergence_tolerance(np);
   s.request.refinement = choose_parameter(get_parameter(np, internal_np::refinement), s.request.refinement);
   if(!(s.request.refinement >= 0 && std::isfinite(s.request.refinement)))
     throw std::invalid_argument("CGAL::Feature_lines::detect_feature_lines: refinement must be >= 0 (0 disables it)");
