@@ -574,10 +574,17 @@ std::string binary_ply_triangle(std::uint32_t list_length, bool big_endian = fal
   return bytes;
 }
 
+// An ASCII PLY of the 3 vertices of a triangle followed by the header lines `elements` and the body
+// lines `items` of further elements.
+std::string ascii_ply_triangle_vertices_and(const std::string& elements, const std::string& items)
+{
+  return "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n" + elements +
+         "end_header\n0 0 0\n1 0 0\n0 1 0\n" + items;
+}
+
 std::string ascii_ply_triangle_with_list_length(const std::string& length)
 {
-  return "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
-         "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n" + length + " 0 1 2\n";
+  return ascii_ply_triangle_vertices_and("element face 1\nproperty list uchar int vertex_indices\n", length + " 0 1 2\n");
 }
 
 const char* const off_triangle = "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
@@ -662,34 +669,19 @@ TEST(MeshFileCheck, TruncatedAndMalformedFilesFail)
           {"fl_unknown_type.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty quad x\nend_header\n0\n"},
           {"fl_float_count.ply", "ply\nformat ascii 1.0\nelement face 1\nproperty list float int v\nend_header\n1 0\n"},
           {"fl_no_end.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\n"},
-          // Faces without a list of 32-bit vertex indices (CGAL's reader reads them through an uninitialized
-          // flag; found by the fuzzer).
-          {"fl_face_without_indices.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
-                                          "property float z\nelement face 1\nproperty list uchar int verdex_indices\n"
-                                          "end_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"},
-          {"fl_edges_without_faces.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
-                                         "property float z\nelement edge 1\nproperty int vertex1\nproperty int vertex2\n"
-                                         "end_header\n0 0 0\n1 0 0\n0 1 0\n0 1\n"},
-          {"fl_edges_without_indices.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
-                                           "property float z\nelement edge 1\nproperty int weight\n"
-                                           "end_header\n0 0 0\n1 0 0\n0 1 0\n7\n"},
-          {"fl_edges_of_another_type.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
-                                           "property float z\nelement face 1\nproperty list uchar int vertex_indices\n"
-                                           "element edge 1\nproperty uint vertex1\nproperty uint vertex2\n"
-                                           "end_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n0 1\n"},
-          {"fl_face_short_indices.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
-                                        "property float z\nelement face 1\nproperty list uchar short vertex_indices\n"
-                                        "end_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"},
-          {"fl_edges_without_faces.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
-                                         "property float z\nelement edge 1\nproperty int vertex1\nproperty int vertex2\n"
-                                         "end_header\n0 0 0\n1 0 0\n0 1 0\n0 1\n"},
-          {"fl_edges_without_indices.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
-                                           "property float z\nelement edge 1\nproperty int weight\n"
-                                           "end_header\n0 0 0\n1 0 0\n0 1 0\n7\n"},
-          {"fl_edges_of_another_type.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
-                                           "property float z\nelement face 1\nproperty list uchar int vertex_indices\n"
-                                           "element edge 1\nproperty uint vertex1\nproperty uint vertex2\n"
-                                           "end_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n0 1\n"},
+          // Faces without a list of 32-bit vertex indices, and edges without an earlier face list of them:
+          // CGAL's reader reads both through an uninitialized flag (found by the fuzzer).
+          {"fl_face_without_indices.ply",
+           ascii_ply_triangle_vertices_and("element face 1\nproperty list uchar int verdex_indices\n", "3 0 1 2\n")},
+          {"fl_face_short_indices.ply",
+           ascii_ply_triangle_vertices_and("element face 1\nproperty list uchar short vertex_indices\n", "3 0 1 2\n")},
+          {"fl_edges_without_faces.ply",
+           ascii_ply_triangle_vertices_and("element edge 1\nproperty int vertex1\nproperty int vertex2\n", "0 1\n")},
+          {"fl_edges_without_indices.ply", ascii_ply_triangle_vertices_and("element edge 1\nproperty int weight\n", "7\n")},
+          {"fl_edges_of_another_type.ply",
+           ascii_ply_triangle_vertices_and("element face 1\nproperty list uchar int vertex_indices\n"
+                                           "element edge 1\nproperty uint vertex1\nproperty uint vertex2\n",
+                                           "3 0 1 2\n0 1\n")},
           {"fl_negative_header.off", "OFF\n-3 1 0\n0 0 0\n"},
           {"fl_short_face.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n4 0 1 2\n"}}) {
     const auto [ok, error] = check(name, content);
