@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Builds the benchmarks (Release) and prints the quality and speed tables of benchmark/README.md.
-# About 15 minutes on 2 cores; `--quick` skips the Loop-subdivided rows (150K to 710K vertices).
+# About 25 minutes on 2 cores (the CAD-exact cases where gmsh is installed); `--quick` skips the Loop-subdivided rows (150K to 710K vertices).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
@@ -9,7 +9,12 @@ cmake -S . -B build-bench -DCMAKE_BUILD_TYPE=Release -DFEATURE_LINES_BUILD_BENCH
 cmake --build build-bench -j2 --target quality_benchmark performance_benchmark baseline_table
 B=build-bench/benchmark/Feature_lines
 M=data/meshes
-echo "== quality: CGAL meshes"; $B/quality_benchmark $M/fandisk.off $M/anchor.off $M/joint.off
+if /usr/bin/python3 -c "import gmsh" 2>/dev/null; then
+  echo "== quality: CAD solids, creases known exactly (benchmark/Feature_lines/cad_cases.py, gmsh)"
+  /usr/bin/python3 benchmark/Feature_lines/cad_cases.py build-bench/cad_cases >/dev/null
+  $B/quality_benchmark --cad=build-bench/cad_cases
+fi
+echo "== quality: CGAL meshes (truth: the detector's own histogram rule)"; $B/quality_benchmark $M/fandisk.off $M/anchor.off $M/joint.off
 echo "== quality: generated meshes with analytic creases"; $B/quality_benchmark
 echo "== speed"; $B/performance_benchmark $M/fandisk.off $M/armadillo.off
 if [ "${1:-}" != "--quick" ]; then

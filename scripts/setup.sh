@@ -5,7 +5,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 SUDO=""
 [ "$(id -u)" -eq 0 ] || SUDO="sudo"
-PACKAGES="build-essential cmake ccache libcgal-dev libeigen3-dev libtbb-dev libgtest-dev libbenchmark-dev parallel libopenmesh-dev python3-vtk9"
+PACKAGES="build-essential cmake ccache libcgal-dev libeigen3-dev libtbb-dev libgtest-dev libbenchmark-dev parallel libopenmesh-dev python3-vtk9 gmsh python3-gmsh"
 missing=""
 for p in $PACKAGES; do dpkg -s "$p" >/dev/null 2>&1 || missing="$missing $p"; done
 if [ -n "$missing" ]; then

@@ -8,9 +8,11 @@
 //   (sphere and torus contours for a perspective camera, painted sphere and bunny00): see
 //   run_contours_and_colour_edges().
 //   --contours-colours: run those also after the given meshes; --no-contours-colours: never;
+//   --cad=DIR: only the CAD-exact cases written by cad_cases.py into DIR (truth: the solids' creases);
 //   --contours-colours-only: only those; --bunny=PATH: the bunny (default FEATURE_LINES_DATA_DIR/meshes/bunny00.off).
 #include "../../test/Feature_lines/cad_meshes.h"
 #include "../../test/Feature_lines/quality_metrics.h"
+#include "cad_case_files.h"
 #include "ridges_baseline.h"
 
 #include <CGAL/Feature_lines/detect_feature_lines.h>
@@ -113,16 +115,20 @@ double ridges_row(const Mesh& noisy, const quality::Polylines& t, const quality:
   return best.f1;
 }
 
-void run_mesh(const std::string& name, const Mesh& clean)
+struct Row { double ours = 0., baseline = 0., ridges = 0., lines_per_chain = 0.; };
+
+// One case: the clean mesh and its true crease chains, at every noise level; a row each.
+std::vector<Row> run_case(const std::string& name, const Mesh& clean, const quality::Vertex_chains& chains,
+                          const std::vector<double>& sharp_angles)
 {
-  const quality::Crease_truth truth = quality::crease_ground_truth(clean);
   const quality::Protocol pr{quality::bbox_diagonal(clean)};
+  std::vector<Row> rows;
   for(double sigma : sigmas) {
     Mesh noisy = clean;
     if(sigma > 0.) quality::add_gaussian_noise(noisy, sigma, 1);
-    const quality::Polylines t = quality::carry_polylines(truth.chains, noisy);
+    const quality::Polylines t = quality::carry_polylines(chains, noisy);
     double best = 0., best_angle = 0.;
-    for(double angle : angles) {
+    for(double angle : sharp_angles) {
       const double f1 = quality::score(quality::sharp_edge_polylines(noisy, angle), t, pr.tau(), pr.step()).f1;
       if(f1 > best) { best = f1; best_angle = angle; }
     }
@@ -133,11 +139,53 @@ void run_mesh(const std::string& name, const Mesh& clean)
     const quality::Scores fine = quality::score(pred, t, pr.tau_fine(), pr.step());
     std::printf("%-16s %6zu %5.2f | %5.3f %5.3f %5.3f | %5.3f | %4zu/%-3zu %5.2f | sharp %2.0f: %5.3f | %6.2fs\n", name.c_str(),
                 std::size_t(num_vertices(clean)), sigma, s.precision, s.recall, s.f1, fine.f1, s.predicted_polylines,
-                truth.chains.size(), s.fragmentation, best_angle, best, secs);
-    const double ridges = with_ridges ? ridges_row(noisy, t, pr, truth.chains.size()) : 0.;
-    auto& tt = totals[sigma];
-    tt.ours += s.f1; tt.baseline += best; tt.ridges += ridges; tt.n++;
+                chains.size(), s.fragmentation, best_angle, best, secs);
+    const double ridges = with_ridges ? ridges_row(noisy, t, pr, chains.size()) : 0.;
+    rows.push_back({s.f1, best, ridges, chains.empty() ? 0. : double(s.predicted_polylines) / double(chains.size())});
   }
+  return rows;
+}
+
+// A case whose truth is the detector's own rule: the chains of edges above the gap of the angle histogram.
+void run_mesh(const std::string& name, const Mesh& clean)
+{
+  const std::vector<Row> rows =
+      run_case(name, clean, quality::crease_ground_truth(clean).chains, std::vector<double>(std::begin(angles), std::end(angles)));
+  for(std::size_t k = 0; k < rows.size(); ++k) {
+    auto& tt = totals[sigmas[k]];
+    tt.ours += rows[k].ours; tt.baseline += rows[k].baseline; tt.ridges += rows[k].ridges; tt.n++;
+  }
+}
+
+// The CAD-exact cases of cad_cases.py in `directory`, then the means of each meshing and noise level.
+// detect_sharp_edges also gets the low angles of these solids' creases.
+int run_cad_cases(const std::string& directory)
+{
+  typedef cad_case_files::Cad_case<Mesh> Case;
+  std::vector<Case> cases;
+  try { cases = cad_case_files::read_cases<Mesh>(directory); }
+  catch(const std::exception& e) { std::cerr << "quality_benchmark: " << e.what() << "\n"; return 1; }
+  if(cases.empty()) { std::cerr << "quality_benchmark: no *.creases in " << directory << "\n"; return 1; }
+  const std::vector<double> cad_angles = {10., 15., 20., 30., 45., 60.};
+  std::map<std::string, std::vector<std::vector<Row> > > by_meshing;
+  for(const Case& c : cases) by_meshing[c.meshing].push_back(run_case(c.name + "-" + c.meshing, c.mesh, c.truth, cad_angles));
+  std::printf("\nCAD-exact means over %zu solids: meshing, noise | F1 ours, best detect_sharp_edges, best Ridges_3 | "
+              "lines per true chain (ours): median, max\n", by_meshing.begin()->second.size());
+  for(const auto& [meshing, solids] : by_meshing)
+    for(std::size_t k = 0; k < std::size(sigmas); ++k) {
+      Row mean;
+      std::vector<double> lines;
+      for(const auto& rows : solids) {
+        mean.ours += rows[k].ours / double(solids.size());
+        mean.baseline += rows[k].baseline / double(solids.size());
+        mean.ridges += rows[k].ridges / double(solids.size());
+        lines.push_back(rows[k].lines_per_chain);
+      }
+      std::sort(lines.begin(), lines.end());
+      std::printf("%-8s %4.2f | %5.3f %5.3f %5.3f | %5.2f %5.2f\n", meshing.c_str(), sigmas[k], mean.ours, mean.baseline,
+                  mean.ridges, lines[lines.size() / 2], lines.back());
+    }
+  return 0;
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -364,6 +412,7 @@ int main(int argc, char** argv)
   // Contours and colour edges: by default after the generated crease cases (no mesh given).
   int contours_colours = -1;  // -1: when no mesh is given, 0: never, 1: always
   bool creases = true;
+  std::string cad_directory; // --cad=DIR: only the CAD-exact cases of cad_cases.py in DIR
   std::string bunny = std::string(FEATURE_LINES_DATA_DIR).empty() ? std::string("data/meshes/bunny00.off")
                                                                   : std::string(FEATURE_LINES_DATA_DIR) + "/meshes/bunny00.off";
   for(int i = 1; i < argc; ++i) {
@@ -373,9 +422,15 @@ int main(int argc, char** argv)
     if(a == "--contours-colours-only") { contours_colours = 1; creases = false; continue; }
     if(a.rfind("--bunny=", 0) == 0) { bunny = a.substr(8); continue; }
     if(a == "--no-ridges") { with_ridges = false; continue; }
+    if(a.rfind("--cad=", 0) == 0) { cad_directory = a.substr(6); continue; }
     const std::size_t eq = a.find('=');
     if(eq != std::string::npos) knobs[a.substr(0, eq)] = std::stod(a.substr(eq + 1));
     else paths.push_back(a);
+  }
+  if(!cad_directory.empty()) {
+    std::printf("%-16s %6s %5s | %5s %5s %5s | %5s | %8s %5s | %14s | %7s\n", "case", "|V|", "noise", "P", "R", "F1",
+                "F1.5%", "lines/GT", "frag", "best sharp F1", "time");
+    return run_cad_cases(cad_directory);
   }
   const bool run_contours_colours = contours_colours == 1 || (contours_colours == -1 && paths.empty());
   if(!creases) {

@@ -69,7 +69,81 @@ Mesh thin_prism(std::size_t n, double h)
   return test_meshes::to_mesh<Mesh>(s);
 }
 
+// A sheet over [0, 2] x [0, 1], a grid of squares of side 1/n split in two, bent across x: it is flat
+// up to x = 1, then turns by `turn_degrees`, split equally over `bends` grid lines one square apart
+// (1: a crease along one line; more: a fillet tessellated by flat strips), then flat again.
+Mesh bent_sheet(double turn_degrees, std::size_t bends, std::size_t n = 60)
+{
+  test_meshes::Soup s;
+  const std::size_t nx = 2 * n, ny = n;
+  const double h = 1. / double(n), step = turn_degrees * CGAL_PI / 180. / double(bends);
+  std::vector<std::array<double, 2> > profile(1, {0., 0.}); // (x, z) at each grid line
+  double heading = 0.;
+  for(std::size_t i = 1; i <= nx; ++i) {
+    if(i > n && i <= n + bends) heading += step;
+    profile.push_back({profile.back()[0] + h * std::cos(heading), profile.back()[1] + h * std::sin(heading)});
+  }
+  for(std::size_t j = 0; j <= ny; ++j)
+    for(const auto& p : profile) s.points.push_back({p[0], double(j) * h, p[1]});
+  auto id = [&](std::size_t i, std::size_t j) { return j * (nx + 1) + i; };
+  for(std::size_t j = 0; j < ny; ++j)
+    for(std::size_t i = 0; i < nx; ++i) {
+      s.triangles.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
+      s.triangles.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
+    }
+  return test_meshes::to_mesh<Mesh>(s);
+}
+
+// The lines of a clean analysis on the input's edges.
+std::vector<std::vector<I::Vec3> > clean_lines(const Mesh& m, const I::Analysis_request& request = {})
+{
+  const Geometry g(m, get(CGAL::vertex_point, m));
+  const I::Input_analysis a = I::analyze_input(I::Mesh_statistics<Geometry>(g), request);
+  EXPECT_EQ(a.regime, I::Regime::CLEAN_COARSE);
+  return I::input_edge_lines(g, I::input_edges_without_canyon(g, a.statistics.refinement_levels), a, I::Valley_options());
+}
+
 } // namespace
+
+TEST(InputAnalysis, FineCleanCadTessellationHasItsLinesOnItsEdges)
+{
+  // Fine (mean edge under 1% of the diagonal) and made of exactly coplanar triangles.
+  const I::Input_analysis a = analyze(bent_sheet(15., 1));
+  EXPECT_EQ(a.regime, I::Regime::CLEAN_COARSE);
+  EXPECT_EQ(a.statistics.refinement_levels, 0);
+  EXPECT_GT(a.statistics.flat_edge_share, 0.9);
+  EXPECT_FALSE(a.reads_canyon());
+  EXPECT_FALSE(a.refines());
+  // A smooth fine surface has no exactly flat edges: valley lines of z, as before.
+  const I::Input_analysis sphere = analyze(test_meshes::to_mesh<Mesh>(test_meshes::icosphere(5)), {0.02, -1.});
+  EXPECT_EQ(sphere.regime, I::Regime::FINE);
+  EXPECT_LT(sphere.statistics.flat_edge_share, 0.01);
+}
+
+TEST(InputAnalysis, LowAngleCreaseThatBendsAloneIsALine)
+{
+  // 15 degrees, under the crease angle of the histogram (which has no gap: no angle but 0 and 15): one
+  // line, the crease.
+  EXPECT_GT(analyze(bent_sheet(15., 1)).statistics.crease_angle_degrees, 15.);
+  const auto lines = clean_lines(bent_sheet(15., 1));
+  ASSERT_EQ(lines.size(), 1u);
+  const I::Vec3 a = lines[0].front(), b = lines[0].back();
+  EXPECT_NEAR(std::abs(b.y() - a.y()), 1., 1e-9);
+  EXPECT_NEAR(a.x(), 1., 1e-9);
+  EXPECT_NEAR(b.x(), 1., 1e-9);
+  // The user's explicit angle overrides the lone creases.
+  EXPECT_TRUE(clean_lines(bent_sheet(15., 1), {0.01, 20.}).empty());
+  // Under lone_crease_degrees it is not a crease.
+  EXPECT_TRUE(clean_lines(bent_sheet(0.8 * I::Regime_thresholds().lone_crease_degrees, 1)).empty());
+}
+
+TEST(InputAnalysis, TessellatedFilletIsNoLineEvenWhereItsStripsBendLikeACrease)
+{
+  // 90 degrees over 6 strips: 15 degrees per grid line, as the crease above, but each beside the next.
+  EXPECT_TRUE(clean_lines(bent_sheet(90., 6)).empty());
+  // The same turn in one line is a crease.
+  EXPECT_EQ(clean_lines(bent_sheet(90., 1)).size(), 1u);
+}
 
 TEST(InputAnalysis, FineMeshIsNotRefined)
 {
@@ -86,7 +160,10 @@ TEST(InputAnalysis, FineMeshIsNotRefined)
   const I::Input_analysis finer = analyze(sphere, {0.005, -1.});
   EXPECT_NE(finer.regime, I::Regime::FINE);
   EXPECT_GE(finer.statistics.refinement_levels, 1);
-  EXPECT_EQ(analyze(cube(), {0., -1.}).regime, I::Regime::FINE);
+  // ... and a clean CAD tessellation has its lines on its edges, refined or not.
+  const I::Input_analysis unrefined = analyze(cube(), {0., -1.});
+  EXPECT_EQ(unrefined.regime, I::Regime::CLEAN_COARSE);
+  EXPECT_FALSE(unrefined.refines());
 }
 
 TEST(InputAnalysis, CleanCubeIsCleanCoarseWithItsCreaseAngleInTheGap)

@@ -25,7 +25,8 @@ namespace internal {
 enum class Regime {
   FINE,              ///< valley lines of z on the input itself (fine enough, or refinement off or impossible)
   REFINED,           ///< valley lines of z on the input refined by midpoint subdivision
-  CLEAN_COARSE,      ///< input edges of at least the crease angle: no noise, no canyon solve needed
+  CLEAN_COARSE,      ///< input edges that are creases: no noise, no canyon solve needed (coarse input, or a
+                     ///< fine clean CAD tessellation)
   NOISY_COARSE,      ///< input edges of at least the crease angle that lie in the canyon of z
   NOISY_COARSE_THIN  ///< as NOISY_COARSE, and folding enough: thin triangles whose normals noise flips
 };
@@ -71,6 +72,20 @@ struct Regime_thresholds
   double gap_position = 0.1;                // where in the gap the angle lies, 0 (its start) to 1 (its end)
   double default_sharp_edge_angle_degrees = 30.; // where there is no gap, and on noisy coarse input
 
+  // Clean input also takes the edges below the gap that bend alone (`bends_alone`): of at least
+  // `lone_crease_degrees`, with no edge beside them (within `beside_direction_degrees` of their
+  // direction, across a face) bending within a factor `similar_bend_ratio` of their angle, as the
+  // parallel edges of a tessellated fillet do.
+  double lone_crease_degrees = 12.;
+  double beside_direction_degrees = 30.;
+  double similar_bend_ratio = 2.;
+
+  // Fine input is a clean CAD tessellation, whose lines are its creases, where at least
+  // `cad_flat_share` of the interior edges are flatter than `cad_flat_edge_degrees` (exactly coplanar
+  // triangles: scans, smooth and noisy surfaces have almost none).
+  double cad_flat_edge_degrees = 0.1;
+  double cad_flat_share = 0.1;              // fraction of the interior edges
+
   // Noisy coarse input: coarse (mean edge at least `coarse_mean_edge_fraction` of the bounding-box
   // diagonal) with a noise floor of at least `flipped_noise_floor_degrees`; thin triangles (the first
   // quartile of the face quality below `thin_face_quality`) add the fold test: an edge folds by at least
@@ -92,6 +107,7 @@ struct Input_statistics
   int refinement_levels = 0;
   double noise_floor_radians = not_computed;   // the median dihedral angle
   double crease_angle_degrees = not_computed;  // of the lines on input edges
+  double flat_edge_share = not_computed;       // fine input: edges flatter than `cad_flat_edge_degrees`
   double face_quality_quartile = not_computed; // first quartile of the face quality
   double median_fold = not_computed;           // in input units
 };
@@ -109,11 +125,12 @@ struct Input_analysis
   Regime regime = Regime::FINE;
   Input_statistics statistics;
   double crease_angle_radians = 0.; // lines on input edges: their least dihedral angle
+  double lone_crease_radians = 0.;  // and the least of those that bend alone below it (0: none)
   double min_fold = 0.;             // and their least fold, in input units (0: no fold test)
   double beta_factor = 1.;          // applied to β
   double measure_factor = 1.;       // applied to u0
 
-  bool refines() const { return regime != Regime::FINE; }
+  bool refines() const { return statistics.refinement_levels > 0; }
   bool on_input_edges() const { return regime == Regime::CLEAN_COARSE || regime == Regime::NOISY_COARSE || regime == Regime::NOISY_COARSE_THIN; }
   /// Whether the lines read z: all but those of clean coarse input, which has no noise to filter.
   bool reads_canyon() const { return regime != Regime::CLEAN_COARSE; }
@@ -199,11 +216,17 @@ Input_analysis analyze_input(const Mesh_statistics<Geometry>& statistics, const 
   s.faces = g.number_of_faces();
   s.mean_edge_fraction = g.bbox_diagonal > 0 ? g.mean_edge_length / g.bbox_diagonal : Input_statistics::not_computed;
   s.refinement_levels = refinement_levels(g, request.refinement, th.max_refined_faces);
-  if(s.refinement_levels == 0) return a;
-  a.regime = Regime::REFINED;
-  a.beta_factor = th.refined_beta_factor;
-  a.measure_factor = th.refined_measure_factor;
-  if(request.sharp_edge_angle == 0) return a;
+  const bool fine = s.refinement_levels == 0;
+  if(request.sharp_edge_angle == 0 && fine) return a;
+  if(fine) {
+    s.flat_edge_share = statistics.flat_edge_share(th.cad_flat_edge_degrees);
+    if(s.flat_edge_share < th.cad_flat_share) return a;
+  } else {
+    a.regime = Regime::REFINED;
+    a.beta_factor = th.refined_beta_factor;
+    a.measure_factor = th.refined_measure_factor;
+    if(request.sharp_edge_angle == 0) return a;
+  }
 
   const bool automatic = request.sharp_edge_angle < 0;
   const double angle_degrees = automatic ? th.default_sharp_edge_angle_degrees : request.sharp_edge_angle;
@@ -212,6 +235,9 @@ Input_analysis analyze_input(const Mesh_statistics<Geometry>& statistics, const 
   if(looks_clean(angles, s.noise_floor_radians / degree, th)) {
     a.regime = Regime::CLEAN_COARSE;
     s.crease_angle_degrees = automatic ? histogram_gap_angle(angles, angle_degrees, th) : angle_degrees;
+    if(automatic && th.lone_crease_degrees < s.crease_angle_degrees) a.lone_crease_radians = th.lone_crease_degrees * degree;
+  } else if(fine) {
+    return a;
   } else if(s.noise_floor_radians >= th.flipped_noise_floor_degrees * degree &&
             g.mean_edge_length >= th.coarse_mean_edge_fraction * g.bbox_diagonal) {
     s.crease_angle_degrees = angle_degrees;
@@ -245,7 +271,9 @@ inline std::ostream& operator<<(std::ostream& os, const Input_analysis& a)
   os << "regime " << regime_name(a.regime) << " (" << s.vertices << " vertices, mean edge "
      << s.mean_edge_fraction << " x diagonal, " << s.refinement_levels << " refinements";
   if(!std::isnan(s.noise_floor_radians)) os << ", noise floor " << s.noise_floor_radians * 180. / CGAL_PI << " deg";
+  if(!std::isnan(s.flat_edge_share)) os << ", flat edge share " << s.flat_edge_share;
   if(!std::isnan(s.crease_angle_degrees)) os << ", crease angle " << s.crease_angle_degrees << " deg";
+  if(a.lone_crease_radians > 0) os << ", lone creases from " << a.lone_crease_radians * 180. / CGAL_PI << " deg";
   if(!std::isnan(s.face_quality_quartile)) os << ", face quality quartile " << s.face_quality_quartile;
   if(!std::isnan(s.median_fold)) os << ", median fold " << s.median_fold << ", least fold " << a.min_fold;
   return os << ")";

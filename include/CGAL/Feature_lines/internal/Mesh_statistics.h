@@ -87,6 +87,9 @@ public:
     return *median_angle_;
   }
 
+  /// The share of the interior edges flatter than `degrees` (not cached: asked once, with one angle).
+  double flat_edge_share(double degrees) const { return internal::flat_edge_share(g_, degrees); }
+
   /// The dihedral angles of the interior edges, in degrees.
   const std::vector<double>& interior_dihedral_angles_degrees() const
   {

@@ -8,6 +8,8 @@
 
 #include <CGAL/Feature_lines/internal/parallel.h>
 
+#include <CGAL/number_type_config.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
@@ -68,6 +70,28 @@ double median_dihedral_angle(const Geometry& g)
   const std::size_t m = c.size() - 1 - c.size() / 2; // the (size / 2)-th smallest angle's cosine, from below
   std::nth_element(c.begin(), c.begin() + std::ptrdiff_t(m), c.end());
   return std::acos(c[m]);
+}
+
+// The share of the interior edges of g flatter than `degrees` (0 without interior edges): about half on
+// a clean CAD tessellation, whose planar faces are split into exactly coplanar triangles; about 0 on
+// scans and smooth or noisy surfaces. Computed in parallel as median_dihedral_angle() is.
+template <class Geometry>
+double flat_edge_share(const Geometry& g, double degrees)
+{
+  const double flat_cosine = std::cos(degrees * CGAL_PI / 180.);
+  const std::size_t nf = g.faces.size();
+  std::vector<signed char> flat(3 * nf, -1); // -1: not counted here, 0: bent, 1: flat
+  parallel_for_each_index(std::ptrdiff_t(nf), [&](std::ptrdiff_t fi) {
+    const auto& t = g.faces[std::size_t(fi)];
+    for(int k = 0; k < 3; ++k) {
+      std::size_t face[2];
+      const std::size_t i = t[k], j = t[(k + 1) % 3];
+      if(i < j && edge_faces(g, i, j, face) == 2)
+        flat[3 * std::size_t(fi) + std::size_t(k)] = g.face_normal(face[0]).dot(g.face_normal(face[1])) > flat_cosine;
+    }
+  });
+  const auto counted = std::count_if(flat.begin(), flat.end(), [](signed char c) { return c >= 0; });
+  return counted == 0 ? 0. : double(std::count(flat.begin(), flat.end(), 1)) / double(counted);
 }
 
 } // namespace internal

@@ -59,7 +59,32 @@ inline Input_edge_samples input_edges_in_canyon(const Refined_surface& fine, con
   return s;
 }
 
-/// The chains of the input edges of `samples` with a dihedral angle of at least `a.crease_angle_radians`
+/// Whether edge (i, j) of `input`, of dihedral angle `angle` (radians), bends alone: no edge beside it,
+/// one of a face around i or j that touches neither and runs within `th.beside_direction_degrees` of
+/// it, bends by an angle within a factor `th.similar_bend_ratio` of `angle`, as the parallel edges of a
+/// tessellated fillet or cylinder do. A crease between flat or gently curved faces bends alone.
+template <class InputGeometry>
+bool bends_alone(const InputGeometry& input, std::size_t i, std::size_t j, double angle, const Regime_thresholds& th)
+{
+  const Vec3 direction = (input.input_points[j] - input.input_points[i]).normalized();
+  const double beside_cosine = std::cos(th.beside_direction_degrees * CGAL_PI / 180.);
+  for(std::size_t v : {i, j})
+    for(std::size_t f : input.vertex_faces[v]) {
+      const auto& t = input.faces[f];
+      for(int k = 0; k < 3; ++k) {
+        const std::size_t p = t[k], q = t[(k + 1) % 3];
+        if(p == i || p == j || q == i || q == j) continue;
+        const Vec3 e = input.input_points[q] - input.input_points[p];
+        if(std::abs(e.dot(direction)) < beside_cosine * e.norm()) continue;
+        const double beside = edge_dihedral_angle(input, p, q);
+        if(beside * th.similar_bend_ratio >= angle && beside <= th.similar_bend_ratio * angle) return false;
+      }
+    }
+  return true;
+}
+
+/// The chains of the input edges of `samples` with a dihedral angle of at least `a.crease_angle_radians`,
+/// or at least `a.lone_crease_radians` where they bend alone,
 /// and a fold of at least `a.min_fold`, and, where the regime reads the canyon, a mean z inside below
 /// `th.edge_canyon_z`; pruned and split at corners as valley lines are. T(C), in refined edge lengths,
 /// does not filter them: each edge has passed its tests, and T(C) drops the short input edges of CAD
@@ -77,8 +102,10 @@ std::vector<std::vector<Vec3> > input_edge_lines(const InputGeometry& input, con
   };
   for(const auto& e : samples.edge_z) {
     const std::size_t i = std::size_t(e.first.first), j = std::size_t(e.first.second);
-    if((!in_canyon || e.second < th.edge_canyon_z) && edge_dihedral_angle(input, i, j) >= a.crease_angle_radians &&
-       (a.min_fold <= 0 || edge_fold(input, i, j) >= a.min_fold))
+    const double angle = edge_dihedral_angle(input, i, j);
+    const bool crease = angle >= a.crease_angle_radians ||
+                        (a.lone_crease_radians > 0 && angle >= a.lone_crease_radians && bends_alone(input, i, j, angle, th));
+    if((!in_canyon || e.second < th.edge_canyon_z) && crease && (a.min_fold <= 0 || edge_fold(input, i, j) >= a.min_fold))
       vg.add_segment(node(e.first.first), node(e.first.second));
   }
   prune_spurs(vg, o.spur_length, samples.h);
