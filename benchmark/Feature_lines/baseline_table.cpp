@@ -9,8 +9,8 @@
 //   with tables that did so).
 // Output: one row per (mesh, noise, angle) with P/R/F1 at tau = 1% (and F1 at 0.5%) of the bbox
 // diagonal, samples every 0.2%, plus the polyline count and fragmentation.
-#include "../../test/Feature_lines/cad_meshes.h"
-#include "../../test/Feature_lines/quality_metrics.h"
+#include "cad_meshes.h"
+#include "quality_metrics.h"
 
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>

@@ -9,8 +9,8 @@
 //   run_contours_and_colour_edges().
 //   --contours-colours: run those also after the given meshes; --no-contours-colours: never;
 //   --contours-colours-only: only those; --bunny=PATH: the bunny (default FEATURE_LINES_DATA_DIR/meshes/bunny00.off).
-#include "../../test/Feature_lines/cad_meshes.h"
-#include "../../test/Feature_lines/quality_metrics.h"
+#include "cad_meshes.h"
+#include "quality_metrics.h"
 #include "ridges_baseline.h"
 
 #include <CGAL/Feature_lines/detect_feature_lines.h>

@@ -2,12 +2,12 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # One executable per test_*.cpp, each with many TESTs (a CGAL+Eigen translation unit
-# costs tens of seconds, so keep them few).
+# costs tens of seconds, so keep them few). The meshes and metrics they share are in test/support.
 file(GLOB FEATURE_LINES_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 foreach(src ${FEATURE_LINES_TESTS})
   get_filename_component(t ${src} NAME_WE)
   add_executable(${t} ${src})
-  target_link_libraries(${t} PRIVATE CGAL::Feature_lines GTest::gtest_main)
+  target_link_libraries(${t} PRIVATE feature_lines_test_support GTest::gtest_main)
   target_compile_definitions(${t} PRIVATE FEATURE_LINES_DATA_DIR="${FEATURE_LINES_DATA_DIR}")
   gtest_discover_tests(${t} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 endforeach()
