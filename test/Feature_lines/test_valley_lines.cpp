@@ -18,6 +18,7 @@
 #include <map>
 #include <random>
 #include <set>
+#include <string>
 
 #include "test_meshes.h"
 
@@ -186,11 +187,25 @@ void expect_clean(const std::vector<Polyline>& lines)
 
 // ---- geometry of the lines ----------------------------------------------------------------
 
-TEST(ValleyLines, GreatCircleIsOneClosedPolylineOnTheCurve)
+namespace {
+
+struct Circle_case
+{
+  const char* name;
+  Curve (*curve)();
+};
+
+const Circle_case circles_of_the_sphere[] = {{"GreatCircle", great_circle}, {"SmallCircle", [] { return small_circle(); }}};
+
+class CircleOfTheSphere : public ::testing::TestWithParam<Circle_case> {};
+
+} // namespace
+
+TEST_P(CircleOfTheSphere, IsOneClosedPolylineOnTheCurve)
 {
   Mesh m = sphere();
   const double h = mean_edge(m);
-  const Curve c = great_circle();
+  const Curve c = GetParam().curve();
   const auto lines = valley_lines(m, c.distance);
   ASSERT_EQ(lines.size(), 1u);
   EXPECT_TRUE(is_closed(lines[0]));
@@ -199,18 +214,8 @@ TEST(ValleyLines, GreatCircleIsOneClosedPolylineOnTheCurve)
   expect_clean(lines);
 }
 
-TEST(ValleyLines, SmallCircleIsOneClosedPolylineOnTheCurve)
-{
-  Mesh m = sphere();
-  const double h = mean_edge(m);
-  const Curve c = small_circle();
-  const auto lines = valley_lines(m, c.distance);
-  ASSERT_EQ(lines.size(), 1u);
-  EXPECT_TRUE(is_closed(lines[0]));
-  EXPECT_GE(precision(lines, c, h), 1.);
-  EXPECT_GE(recall(lines, c, h), 1.);
-  expect_clean(lines);
-}
+INSTANTIATE_TEST_SUITE_P(ValleyLines, CircleOfTheSphere, ::testing::ValuesIn(circles_of_the_sphere),
+                         [](const auto& info) { return std::string(info.param.name); });
 
 TEST(ValleyLines, StraightLineIsAtMostTwoPolylines)
 {
@@ -479,29 +484,35 @@ TEST(ValleyLines, ContrastFilterDropsFlatLinesOnNoisyMeshesOnly)
   EXPECT_GT(points_near_x(valley_lines(clean, d, on), 0.2, tol), 20u);
 }
 
-TEST(ValleyLines, NoRoiGivesNoLines)
+namespace {
+
+struct Constant_canyon_case
 {
-  Mesh m = sphere();
+  const char* name;
+  Mesh (*mesh)();
+  double z;
+};
+
+const Constant_canyon_case constant_canyons[] = {
+    {"OneIsNoRoi", sphere, 1.},
+    {"ZeroIsFlat", grid, 0.}, // z = 0 everywhere: λ1 = 0, no valley direction
+    {"OnAnEmptyMesh", [] { return Mesh(); }, 0.}};
+
+class ConstantCanyon : public ::testing::TestWithParam<Constant_canyon_case> {};
+
+} // namespace
+
+TEST_P(ConstantCanyon, GivesNoLines)
+{
+  Mesh m = GetParam().mesh();
   std::vector<Polyline> lines;
-  FL::extract_valley_lines(m, CGAL::Constant_property_map<Mesh::Vertex_index, double>(1.), std::back_inserter(lines));
+  FL::extract_valley_lines(m, CGAL::Constant_property_map<Mesh::Vertex_index, double>(GetParam().z),
+                           std::back_inserter(lines));
   EXPECT_TRUE(lines.empty());
 }
 
-TEST(ValleyLines, FlatCanyonGivesNoLines) // z = 0 everywhere: λ1 = 0, no valley direction
-{
-  Mesh m = grid();
-  std::vector<Polyline> lines;
-  FL::extract_valley_lines(m, CGAL::Constant_property_map<Mesh::Vertex_index, double>(0.), std::back_inserter(lines));
-  EXPECT_TRUE(lines.empty());
-}
-
-TEST(ValleyLines, EmptyMeshGivesNoLines)
-{
-  Mesh m;
-  std::vector<Polyline> lines;
-  FL::extract_valley_lines(m, CGAL::Constant_property_map<Mesh::Vertex_index, double>(0.), std::back_inserter(lines));
-  EXPECT_TRUE(lines.empty());
-}
+INSTANTIATE_TEST_SUITE_P(ValleyLines, ConstantCanyon, ::testing::ValuesIn(constant_canyons),
+                         [](const auto& info) { return std::string(info.param.name); });
 
 TEST(ValleyLines, NanCanyonValueThrows)
 {
