@@ -19,6 +19,7 @@
 #include <fstream>
 #include <set>
 #include <sstream>
+#include <string>
 #include <sys/wait.h>
 
 #include "cad_meshes.h"
@@ -42,14 +43,13 @@ Lines detect(const TM& m, const NP& np = FL::parameters::default_values())
 }
 
 // Precision and recall of the default detector on a generated CAD mesh, clean or noisy, against its exact creases.
-quality::Scores cad_scores(const cad_meshes::Cad_mesh& cad, double noise, Lines* out = nullptr)
+quality::Scores cad_scores(const cad_meshes::Cad_mesh& cad, double noise)
 {
   Mesh m = test_meshes::to_mesh<Mesh>(cad.soup);
   const Mesh clean = m;
   if(noise > 0) quality::add_gaussian_noise(m, noise, 3);
   const quality::Protocol pr{quality::bbox_diagonal(clean)};
   const Lines lines = detect(m);
-  if(out) *out = lines;
   return quality::score(lines, cad.creases, pr.tau(), pr.step()); // the solid's creases, known by construction
 }
 
@@ -75,37 +75,50 @@ double distance_to_segment(const K::Point_3& p, const K::Point_3& a, const K::Po
 
 } // namespace
 
-TEST(Detect, IrregularCubeCleanAndNoisy)
+namespace {
+
+// A generated CAD mesh, clean or under vertex noise of 0.1 mean edge lengths.
+struct Cad_case
 {
-  const auto cube = cad_meshes::irregular_cube();
-  for(double noise : {0., 0.1}) {
-    Lines lines;
-    const quality::Scores s = cad_scores(cube, noise, &lines);
-    EXPECT_GE(s.precision, 0.95) << "noise " << noise;
-    EXPECT_GE(s.recall, 0.95) << "noise " << noise;
-    if(noise == 0.) { // each straight edge: at most 2 polylines lying mostly along it
-      const quality::Protocol pr{quality::bbox_diagonal(test_meshes::to_mesh<Mesh>(cube.soup))};
-      for(const auto& edge : cube.creases) {
-        int pieces = 0;
-        for(const auto& l : lines) {
-          std::size_t near = 0;
-          for(const auto& p : l) near += distance_to_segment(p, edge.front(), edge.back()) < pr.tau();
-          pieces += 2 * near > l.size();
-        }
-        EXPECT_GE(pieces, 1);
-        EXPECT_LE(pieces, 2);
-      }
-    }
-  }
+  const char* name;
+  cad_meshes::Cad_mesh (*solid)();
+  double noise;
+};
+
+const Cad_case cad_cases[] = {{"IrregularCubeClean", [] { return cad_meshes::irregular_cube(); }, 0.},
+                              {"IrregularCubeNoisy", [] { return cad_meshes::irregular_cube(); }, 0.1},
+                              {"CappedCylinderClean", [] { return cad_meshes::capped_cylinder(); }, 0.},
+                              {"CappedCylinderNoisy", [] { return cad_meshes::capped_cylinder(); }, 0.1}};
+
+class CadMesh : public ::testing::TestWithParam<Cad_case> {};
+
+} // namespace
+
+TEST_P(CadMesh, DefaultsFindItsCreasesWithPrecisionAndRecallOf95Percent)
+{
+  const quality::Scores s = cad_scores(GetParam().solid(), GetParam().noise);
+  EXPECT_GE(s.precision, 0.95);
+  EXPECT_GE(s.recall, 0.95);
 }
 
-TEST(Detect, CappedCylinderCleanAndNoisy)
+INSTANTIATE_TEST_SUITE_P(Detect, CadMesh, ::testing::ValuesIn(cad_cases),
+                         [](const auto& info) { return std::string(info.param.name); });
+
+TEST(Detect, CleanIrregularCubeGivesEachEdgeAsAtMostTwoPolylines)
 {
-  const auto cylinder = cad_meshes::capped_cylinder();
-  for(double noise : {0., 0.1}) {
-    const quality::Scores s = cad_scores(cylinder, noise);
-    EXPECT_GE(s.precision, 0.95) << "noise " << noise;
-    EXPECT_GE(s.recall, 0.95) << "noise " << noise;
+  const auto cube = cad_meshes::irregular_cube();
+  const Mesh m = test_meshes::to_mesh<Mesh>(cube.soup);
+  const Lines lines = detect(m);
+  const quality::Protocol pr{quality::bbox_diagonal(m)};
+  for(const auto& edge : cube.creases) { // at least 1 and at most 2 polylines lying mostly along it
+    int pieces = 0;
+    for(const auto& l : lines) {
+      std::size_t near = 0;
+      for(const auto& p : l) near += distance_to_segment(p, edge.front(), edge.back()) < pr.tau();
+      pieces += 2 * near > l.size();
+    }
+    EXPECT_GE(pieces, 1);
+    EXPECT_LE(pieces, 2);
   }
 }
 
