@@ -3,7 +3,7 @@
 #ifndef FEATURE_LINES_BENCHMARK_CAD_CASE_FILES_H
 #define FEATURE_LINES_BENCHMARK_CAD_CASE_FILES_H
 
-#include "../../test/Feature_lines/quality_metrics.h"
+#include "quality_metrics.h"
 
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 

@@ -8,11 +8,11 @@
 //   (sphere and torus contours for a perspective camera, painted sphere and bunny00): see
 //   run_contours_and_colour_edges().
 //   --contours-colours: run those also after the given meshes; --no-contours-colours: never;
-//   --cad=DIR: only the CAD-exact cases written by cad_cases.py into DIR (truth: the solids' creases);
 //   --contours-colours-only: only those; --bunny=PATH: the bunny (default FEATURE_LINES_DATA_DIR/meshes/bunny00.off).
-#include "../../test/Feature_lines/cad_meshes.h"
-#include "../../test/Feature_lines/quality_metrics.h"
+//   --cad=DIR: only the CAD-exact cases written by cad_cases.py into DIR (truth: the solids' creases).
 #include "cad_case_files.h"
+#include "cad_meshes.h"
+#include "quality_metrics.h"
 #include "ridges_baseline.h"
 
 #include <CGAL/Feature_lines/detect_feature_lines.h>
