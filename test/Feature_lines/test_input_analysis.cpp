@@ -1,5 +1,6 @@
 // The input analysis (Input_analysis.h) on constructed meshes whose regime is known, and the
 // transfers of the refined surface (Refined_surface.h) on functions whose values are known.
+#include <CGAL/Feature_lines/internal/Ambrosio_tortorelli.h>
 #include <CGAL/Feature_lines/internal/Input_analysis.h>
 #include <CGAL/Feature_lines/internal/Refined_surface.h>
 #include <CGAL/Feature_lines/internal/input_edge_lines.h>
@@ -143,6 +144,43 @@ TEST(InputAnalysis, TessellatedFilletIsNoLineEvenWhereItsStripsBendLikeACrease)
   EXPECT_TRUE(clean_lines(bent_sheet(90., 6)).empty());
   // The same turn in one line is a crease.
   EXPECT_EQ(clean_lines(bent_sheet(90., 1)).size(), 1u);
+}
+
+TEST(CanyonOnGradedMesh, CoarseFacesScaleTheGradientByTheirEdgeLengthRatio)
+{
+  // A unit-height strip of squares split in two: 40 columns of width 1/40, then 10 of width 4/40, so that
+  // the coarse faces have 4 times the area of the fine ones and the mean face area is 1.6 fine faces.
+  test_meshes::Soup s;
+  const std::size_t rows = 40, fine = 40, coarse = 10;
+  const double h = 1. / double(fine);
+  std::vector<double> x(1, 0.);
+  for(std::size_t i = 0; i < fine + coarse; ++i) x.push_back(x.back() + (i < fine ? h : 4. * h));
+  for(std::size_t j = 0; j <= rows; ++j)
+    for(double xi : x) s.points.push_back({xi, double(j) / double(rows), 0.});
+  auto id = [&](std::size_t i, std::size_t j) { return j * x.size() + i; };
+  for(std::size_t j = 0; j < rows; ++j)
+    for(std::size_t i = 0; i + 1 < x.size(); ++i) {
+      s.triangles.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
+      s.triangles.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
+    }
+  const Mesh m = test_meshes::to_mesh<Mesh>(s);
+  const Geometry g(m, get(CGAL::vertex_point, m));
+  const std::vector<double> factor = I::coarse_face_gradient_factors(g);
+  ASSERT_EQ(factor.size(), g.number_of_vertices());
+  const double fine_area = 0.5 * h / double(rows), mean_area = 1.6 * fine_area;
+  const double coarse_factor = std::sqrt(4. * fine_area / (I::coarse_face_area_ratio * mean_area));
+  std::size_t fine_vertices = 0, coarse_vertices = 0;
+  for(std::size_t v = 0; v < g.number_of_vertices(); ++v) {
+    const double px = g.input_points[v].x();
+    if(px < x[fine] - 0.5 * h) { EXPECT_EQ(factor[v], 1.); ++fine_vertices; }
+    if(px > x[fine] + 2. * h) { EXPECT_NEAR(factor[v], coarse_factor, 1e-9); ++coarse_vertices; }
+  }
+  EXPECT_GT(coarse_factor, 1.1);
+  EXPECT_GT(fine_vertices, 1000u);
+  EXPECT_GT(coarse_vertices, 300u);
+  // Even faces: 1 everywhere.
+  const Mesh sphere = test_meshes::to_mesh<Mesh>(test_meshes::icosphere(3));
+  for(double f : I::coarse_face_gradient_factors(Geometry(sphere, get(CGAL::vertex_point, sphere)))) EXPECT_EQ(f, 1.);
 }
 
 TEST(InputAnalysis, FineMeshIsNotRefined)

@@ -15,6 +15,7 @@
 
 #include <Eigen/Core>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
@@ -49,6 +50,28 @@ struct Canyon_parameters
   }
 };
 
+/// On a graded mesh a jump of u across a face makes a gradient as many times smaller as the face is wider,
+/// so that z would not react to the creases of its coarse parts. Where the faces around a vertex are on
+/// average more than this many times the mean face area of the mesh, |∇u|² in (3.11) is multiplied by the
+/// ratio of their edge length to that of faces of this area: sqrt(mean area around / (ratio × mean area)).
+constexpr double coarse_face_area_ratio = 2.;
+
+/// The factor of |∇u|² in (3.11) at each vertex of g (see `coarse_face_area_ratio`): 1 but in coarse parts.
+template <class Geometry>
+std::vector<double> coarse_face_gradient_factors(const Geometry& g)
+{
+  std::vector<double> factor(g.number_of_vertices(), 1.);
+  double total = 0.;
+  for(double a : g.face_area) total += a;
+  if(g.face_area.empty() || !(total > 0)) return factor;
+  const double coarse_area = coarse_face_area_ratio * total / double(g.face_area.size());
+  for(std::size_t i = 0; i < factor.size(); ++i) {
+    const std::size_t faces = g.vertex_faces[i].size();
+    if(faces > 0) factor[i] = std::sqrt((std::max)(1., g.ring_area[i] / double(faces) / coarse_area));
+  }
+  return factor;
+}
+
 /// Seconds spent in each part of the iterations so far (for the performance benchmark).
 struct Step_timings
 {
@@ -68,7 +91,7 @@ public:
   /// (Taken by value: pass a temporary or `std::move` it, and the measure is not copied.)
   Ambrosio_tortorelli(const Geometry& g, Eigen::MatrixXd u0, const Canyon_parameters& p,
                       const USolver& u_solver, const ZSolver& z_solver)
-    : g_(g), p_(p), u0_(std::move(u0)), u_(u0_),
+    : g_(g), gradient_factor_(coarse_face_gradient_factors(g)), p_(p), u0_(std::move(u0)), u_(u0_),
       z_storage_(Eigen::MatrixXd::Ones(Eigen::Index(g.number_of_vertices()), 1)), z_(z_storage_.data(), z_storage_.rows()),
       u_system_(u_solver, g.stiffness, values_, "u-system (3.10)"),
       z_system_(z_solver, g.stiffness, values_, "z-system (3.11)")
@@ -313,7 +336,8 @@ private:
   }
 
   // (3.11) multiplied by A_M(i), which makes it symmetric positive definite:
-  // [A_M (1 + αΔt/ε + βΔt|∇u|²)]_ii + εαΔt K, right-hand side A_M (z^n + αΔt/ε).
+  // [A_M (1 + αΔt/ε + βΔt f|∇u|²)]_ii + εαΔt K, right-hand side A_M (z^n + αΔt/ε), with f the factor of
+  // coarse faces (coarse_face_gradient_factors(); 1 on a mesh of even faces).
   void solve_z()
   {
     auto start = Clock::now();
@@ -340,11 +364,12 @@ private:
         A[k] = p_.epsilon * at * K.valuePtr()[k];
       const double m = g_.mixed_area[std::size_t(i)];
       const double w = m > 0 ? m : 1.; // a vertex without area keeps the unscaled row of (3.11)
-      A[z_system_.diagonal_position(i)] += w * (1. + at / p_.epsilon + (m > 0 ? bt * grad2[i] : 0.));
+      A[z_system_.diagonal_position(i)] += w * (1. + at / p_.epsilon + (m > 0 ? bt * gradient_factor_[std::size_t(i)] * grad2[i] : 0.));
     });
   }
 
   const Geometry& g_;
+  const std::vector<double> gradient_factor_; // of |∇u|² in (3.11), coarse_face_gradient_factors()
   Canyon_parameters p_;
   Eigen::MatrixXd u0_, u_;
   Eigen::MatrixXd z_storage_;     // z, as the n x 1 matrix the solver writes in place

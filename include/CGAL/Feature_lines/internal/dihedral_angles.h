@@ -74,20 +74,22 @@ double median_dihedral_angle(const Geometry& g)
 
 // The share of the interior edges of g flatter than `degrees` (0 without interior edges): about half on
 // a clean CAD tessellation, whose planar faces are split into exactly coplanar triangles; about 0 on
-// scans and smooth or noisy surfaces. Computed in parallel as median_dihedral_angle() is.
+// scans and smooth or noisy surfaces. Estimated from the edges of at most `max_faces` faces evenly
+// spread over the mesh (a share of tens of percent does not need every edge), in parallel.
 template <class Geometry>
-double flat_edge_share(const Geometry& g, double degrees)
+double flat_edge_share(const Geometry& g, double degrees, std::size_t max_faces = 50000)
 {
   const double flat_cosine = std::cos(degrees * CGAL_PI / 180.);
-  const std::size_t nf = g.faces.size();
-  std::vector<signed char> flat(3 * nf, -1); // -1: not counted here, 0: bent, 1: flat
-  parallel_for_each_index(std::ptrdiff_t(nf), [&](std::ptrdiff_t fi) {
-    const auto& t = g.faces[std::size_t(fi)];
-    for(int k = 0; k < 3; ++k) {
+  const std::size_t stride = (std::max)(std::size_t(1), g.faces.size() / max_faces);
+  const std::size_t n = (g.faces.size() + stride - 1) / stride;
+  std::vector<signed char> flat(3 * n, -1); // -1: not counted here, 0: bent, 1: flat
+  parallel_for_each_index(std::ptrdiff_t(n), [&](std::ptrdiff_t k) {
+    const auto& t = g.faces[std::size_t(k) * stride];
+    for(int c = 0; c < 3; ++c) {
       std::size_t face[2];
-      const std::size_t i = t[k], j = t[(k + 1) % 3];
-      if(i < j && edge_faces(g, i, j, face) == 2)
-        flat[3 * std::size_t(fi) + std::size_t(k)] = g.face_normal(face[0]).dot(g.face_normal(face[1])) > flat_cosine;
+      const std::size_t i = t[c], j = t[(c + 1) % 3];
+      if(edge_faces(g, i, j, face) == 2) // both sides count it where both faces are sampled: no bias
+        flat[3 * std::size_t(k) + std::size_t(c)] = g.face_normal(face[0]).dot(g.face_normal(face[1])) > flat_cosine;
     }
   });
   const auto counted = std::count_if(flat.begin(), flat.end(), [](signed char c) { return c >= 0; });
