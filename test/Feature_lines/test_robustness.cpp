@@ -30,6 +30,7 @@
 #include <limits>
 #include <random>
 #include <sstream>
+#include <tuple>
 
 #include "cad_meshes.h"
 #include "test_meshes.h"
@@ -682,12 +683,58 @@ TEST(MeshFileCheck, TruncatedAndMalformedFilesFail)
            ascii_ply_triangle_vertices_and("element face 1\nproperty list uchar int vertex_indices\n"
                                            "element edge 1\nproperty uint vertex1\nproperty uint vertex2\n",
                                            "3 0 1 2\n0 1\n")},
+          // Properties that CGAL's Surface_mesh reader takes by name through a cast to the type it expects.
+          {"fl_integer_points.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty int x\nend_header\n0\n"},
+          {"fl_mixed_points.ply",
+           "ply\nformat ascii 1.0\nelement vertex 1\nproperty double x\nproperty float y\nend_header\n0 0\n"},
+          {"fl_float_colour.ply", ascii_ply_triangle_vertices_and("element face 1\nproperty list uchar int vertex_indices\n"
+                                                                  "property float red\n", "3 0 1 2 0.5\n")},
+          {"fl_edges_after_an_empty_face_list.ply",
+           ascii_ply_triangle_vertices_and("element face 1\nproperty list uchar int vertex_indices\nelement faces 0\n"
+                                           "property list uchar uint vertex_indices\n"
+                                           "element edge 1\nproperty int vertex1\nproperty int vertex2\n",
+                                           "3 0 1 2\n0 1\n")},
+          // ASCII values that CGAL reads otherwise than as one whole token.
+          {"fl_list_length_beyond_uchar.ply", ascii_ply_triangle_with_list_length("259")},
+          {"fl_decimal_uchar.ply", ascii_ply_triangle_vertices_and("element face 1\nproperty list uchar int vertex_indices\n"
+                                                                   "property uchar red\n", "3 0 1 2 1.5\n")},
+          {"fl_word_for_a_float.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nend_header\nnan\n"},
           {"fl_negative_header.off", "OFF\n-3 1 0\n0 0 0\n"},
           {"fl_short_face.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n4 0 1 2\n"}}) {
     const auto [ok, error] = check(name, content);
     EXPECT_FALSE(ok) << name;
     EXPECT_FALSE(error.empty()) << name;
   }
+}
+
+// CGAL 5.5's reader skips a header line it does not know and, without a word, stops; the check refuses
+// both, naming the line, so that a header it accepts is read as CGAL reads it (found by the fuzzer: a
+// face index of -1 in Surface_mesh's reader, test/Feature_lines/fuzz/corpus/negative_face_index_ascii.ply).
+TEST(MeshFileCheck, HeaderLinesThatCgalReadsOtherwiseAreRefusedByNumber)
+{
+  const std::string faces = "element face 1\nproperty list uchar int vertex_indices\n";
+  for(const auto& [name, content, line] : std::vector<std::tuple<std::string, std::string, std::string> >{
+          {"fl_misspelt_property.ply", ascii_ply_triangle_vertices_and("propelty uchar red\n" + faces, "3 0 1 2\n"), "7"},
+          {"fl_unknown_keyword.ply", ascii_ply_triangle_vertices_and("prz\n" + faces, "3 0 1 2\n"), "7"},
+          {"fl_blank_line.ply", ascii_ply_triangle_vertices_and("\n" + faces, "3 0 1 2\n"), "7"},
+          {"fl_extra_word.ply", ascii_ply_triangle_vertices_and("element face 1 2\n", "3 0 1 2\n"), "7"},
+          {"fl_twice_named.ply", ascii_ply_triangle_vertices_and("property float x\n" + faces, "3 0 1 2\n"), "7"},
+          {"fl_no_signature.ply", "ply ascii\nformat ascii 1.0\nend_header\n", "1"},
+          // CGAL takes line 2 as the format line whatever its first word.
+          {"fl_format_late.ply", "ply\ncomment binary_little_endian 1.0\nformat ascii 1.0\nend_header\n", "2"},
+          {"fl_format_without_version.ply", "ply\nformat ascii\nend_header\n", "2"}}) {
+    const auto [ok, error] = check(name, content);
+    EXPECT_FALSE(ok) << name;
+    EXPECT_EQ(error.rfind("PLY header line " + line + " '", 0), 0u) << name << ": " << error;
+    EXPECT_NE(error.find("not understood"), std::string::npos) << name << ": " << error;
+    EXPECT_EQ(error.find('\n'), std::string::npos) << name;
+  }
+  // What CGAL reads as the check does passes: comments, obj_info, CR line endings, blanks around words.
+  const auto [ok, error] = check("fl_comments_and_crlf.ply",
+                                 "ply\r\nformat ascii 1.0\r\ncomment made by hand\r\nobj_info any\r\n"
+                                 "element vertex 3\r\nproperty float x\r\n  property\tfloat y \r\nproperty float z\r\n" +
+                                     faces + "end_header\r\n0 0 0\r\n1 0 0\r\n0 1 0\r\n3 0 1 2\r\n");
+  EXPECT_TRUE(ok) << error;
 }
 
 // ---- the command-line tool ---------------------------------------------------------------------
@@ -756,6 +803,10 @@ TEST(Tool, BadInputsGiveOneLineAndExitOneAndNoOutput)
       {"fl_rob_edge_index.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
                                 "property float z\nelement face 1\nproperty list uchar int vertex_indices\nelement edge 1\n"
                                 "property int vertex1\nproperty int vertex2\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n0 9\n"},
+      // A header line that CGAL's reader skips (found by the fuzzer).
+      {"fl_rob_unknown_header_line.ply", "ply\nformat ascii 1.0\nelement vertex 3\nprz\nproperty float x\n"
+                                         "property float y\nproperty float z\nelement face 1\n"
+                                         "property list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"},
       {"fl_rob_property_first.ply", "ply\nformat ascii 1.0\nproperty float x\nelement vertex 1\nend_header\n0\n"},
       {"fl_rob_count_negative.ply", "ply\nformat ascii 1.0\nelement vertex -1\nproperty float x\nend_header\n0\n"},
       {"fl_rob_count_huge.ply", "ply\nformat ascii 1.0\nelement vertex 99999999\nproperty float x\nend_header\n0\n"},

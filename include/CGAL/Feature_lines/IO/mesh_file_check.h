@@ -4,7 +4,8 @@
 // A check of a PLY or OFF file before CGAL 5.5's readers see it: every count in the file must fit
 // in the bytes that follow it, so that a forged count fails at once instead of making the reader
 // allocate gigabytes (or loop for ever), and the PLY vertex indices that Surface_mesh's reader uses
-// unchecked must be in range.
+// unchecked must be in range. The header and the ASCII values must be ones that CGAL reads as the check
+// does, so that what the check walks is what CGAL reads.
 
 #ifndef CGAL_FEATURE_LINES_IO_MESH_FILE_CHECK_H
 #define CGAL_FEATURE_LINES_IO_MESH_FILE_CHECK_H
@@ -14,6 +15,7 @@
 #include <cstdint>
 #include <cstdlib>
 #include <fstream>
+#include <initializer_list>
 #include <limits>
 #include <map>
 #include <sstream>
@@ -109,73 +111,161 @@ inline bool next_ascii_token(std::istream& is, std::string& token)
   return !token.empty();
 }
 
+// The line as an error message shows it: at most 40 characters, each unprintable one as '?'.
+inline std::string printable(const std::string& line)
+{
+  std::string shown = line.substr(0, 40);
+  for(char& c : shown)
+    if(!std::isprint(static_cast<unsigned char>(c))) c = '?';
+  return line.size() > 40 ? shown + "..." : shown;
+}
+
+// Whether `token` is a number that CGAL 5.5's ASCII reader (`operator>>`) consumes whole: an optional
+// sign and digits for an integer type; for a floating-point type, digits with an optional decimal
+// point and an optional exponent.
+inline bool is_ascii_number(const std::string& token, bool integer)
+{
+  const auto digits = [&](std::size_t& i) {
+    const std::size_t first = i;
+    while(i < token.size() && std::isdigit(static_cast<unsigned char>(token[i]))) ++i;
+    return i - first;
+  };
+  std::size_t i = !token.empty() && (token[0] == '-' || token[0] == '+') ? 1 : 0;
+  std::size_t mantissa = digits(i);
+  if(!integer && i < token.size() && token[i] == '.') mantissa += digits(++i);
+  if(mantissa == 0) return false;
+  if(!integer && i < token.size() && (token[i] == 'e' || token[i] == 'E')) {
+    if(++i < token.size() && (token[i] == '-' || token[i] == '+')) ++i;
+    if(digits(i) == 0) return false;
+  }
+  return i == token.size();
+}
+
+// The largest list length that a count of `p`'s type holds.
+inline unsigned long long max_list_length(const PLY_property_layout& p)
+{
+  return (1ull << (8 * p.count_bytes - (p.count_signed ? 1 : 0))) - 1;
+}
+
+// The types of the properties that CGAL 5.5's Surface_mesh reader takes by name, each through a cast
+// to the type it expects (a null pointer where the file's type differs), must be those types:
+// - of vertices, x y z nx ny nz are of a floating-point type, all float if one of x y z is (the reader
+//   then takes all six as float, as double otherwise); red green blue, of vertices and faces, are uchar;
+// - of faces, `vertex_indices` and `vertex_index` are lists of 32-bit integers;
+// - of edges and halfedges, vertex1 vertex2 and source target are integers of the type of the last
+//   such face list before them, which sets the flag that the reader reads them through.
+// An element with items needs what the reader reads of it: a face element one such list, an edge or
+// halfedge element both its vertices and a face list before it. The reader sets its flags from the
+// header of every element, with items or not.
+inline bool PLY_Surface_mesh_types(const std::vector<PLY_element_layout>& elements, std::string& error)
+{
+  const auto named = [](const std::string& name, std::initializer_list<const char*> names) {
+    return std::find(names.begin(), names.end(), name) != names.end();
+  };
+  bool float_points = false;
+  for(const PLY_element_layout& e : elements)
+    if(e.name == "vertex" || e.name == "vertices")
+      for(const PLY_property_layout& p : e.properties)
+        float_points = float_points || (named(p.name, {"x", "y", "z"}) && !p.list && !p.item_integer && p.bytes == 4);
+  const PLY_property_layout* face_index = nullptr; // the last face list of vertex indices so far
+  for(const PLY_element_layout& e : elements) {
+    const bool vertex = e.name == "vertex" || e.name == "vertices", face = e.name == "face" || e.name == "faces";
+    const bool edge = e.name == "edge", halfedge = e.name == "halfedge";
+    int vertices_of_edge = 0;
+    bool face_list = false;
+    for(const PLY_property_layout& p : e.properties) {
+      const auto refuse = [&](const std::string& what) {
+        error = "PLY property '" + p.name + "' of element '" + e.name + "' is not " + what;
+        return false;
+      };
+      if(vertex && named(p.name, {"x", "y", "z", "nx", "ny", "nz"}) &&
+         (p.list || p.item_integer || (float_points && p.bytes != 4)))
+        return refuse(float_points ? "a float, as one of x y z is" : "a float or a double");
+      if((vertex || face) && named(p.name, {"red", "green", "blue"}) && (p.list || p.bytes != 1 || p.item_signed))
+        return refuse("a uchar");
+      if(face && named(p.name, {"vertex_indices", "vertex_index"})) {
+        if(!p.list || p.bytes != 4 || !p.item_integer) return refuse("a list of 32-bit integers");
+        face_index = &p;
+        face_list = true;
+      }
+      if((edge && named(p.name, {"vertex1", "vertex2"})) || (halfedge && named(p.name, {"source", "target"}))) {
+        if(!face_index) return refuse("after a face element with a list 'vertex_indices'");
+        if(p.list || p.bytes != 4 || !p.item_integer || p.item_signed != face_index->item_signed)
+          return refuse(std::string(face_index->item_signed ? "an int" : "a uint") + ", the type of the face list before it");
+        ++vertices_of_edge;
+      }
+    }
+    if(e.count == 0) continue;
+    if(face && !face_list) {
+      error = "PLY element '" + e.name + "' has no list 'vertex_indices' of 32-bit integers";
+      return false;
+    }
+    if((edge || halfedge) && (!face_index || vertices_of_edge != 2)) {
+      error = "PLY element '" + e.name + "' needs " + (edge ? "vertex1 and vertex2" : "source and target") +
+              " and a face element with a list 'vertex_indices' before it";
+      return false;
+    }
+  }
+  return true;
+}
+
+// The header as CGAL 5.5's PLY_reader::init() reads it. Every line that CGAL would read otherwise, or
+// skip, is refused: line 1 is `ply`, line 2 `format <format> <version>`, and the others are
+// `comment ...`, `obj_info ...`, `element <name> <count>`, `property <type> <name>`,
+// `property list <count type> <type> <name>` and `end_header`, each of known types.
 inline bool PLY_header(std::istream& is, unsigned long long file_size, std::string& format,
                        std::vector<PLY_element_layout>& elements, std::string& error)
 {
-  std::string line, keyword;
-  while(std::getline(is, line)) {
-    std::istringstream words(line);
-    keyword.clear();
-    words >> keyword;
-    if(keyword == "end_header") {
-      // Surface_mesh's reader takes a face's vertices from a list `vertex_indices` (or `vertex_index`) of
-      // 32-bit integers, and the vertices of edges and halfedges as integers of that list's type; it
-      // reads both through a flag that only such a list of an earlier face element sets.
-      const PLY_property_layout* face_index = nullptr;
-      for(const PLY_element_layout& e : elements) {
-        if(e.count == 0) continue;
-        for(const PLY_property_layout& p : e.properties) {
-          if(!is_vertex_index(e.name, p)) continue;
-          if(p.list && p.bytes == 4) face_index = &p;
-          else if(p.list || !face_index || p.bytes != 4 || !p.item_integer || p.item_signed != face_index->item_signed) {
-            error = "PLY element '" + e.name + "' has vertex indices '" + p.name + "' that are not 32-bit integers" +
-                    (p.list ? std::string() : " of the type of an earlier face list");
-            return false;
-          }
-        }
-        if((e.name == "face" || e.name == "faces") && !face_index) {
-          error = "PLY element '" + e.name + "' has no list 'vertex_indices' of 32-bit integers";
-          return false;
-        }
-        if((e.name == "edge" || e.name == "halfedge") && !face_index) {
-          error = "PLY element '" + e.name + "' before any face element with a list 'vertex_indices'";
-          return false;
-        }
-      }
-      return true;
+  std::string line, word;
+  for(std::size_t number = 1; std::getline(is, line); ++number) {
+    std::istringstream stream(line);
+    std::vector<std::string> words;
+    while(stream >> word) words.push_back(word);
+    const std::string keyword = words.empty() ? std::string() : words[0];
+    const auto refuse = [&](const std::string& why) {
+      error = "PLY header line " + std::to_string(number) + " '" + printable(line) + "' not understood" +
+              (why.empty() ? std::string() : ": " + why);
+      return false;
+    };
+    if(number == 1) {
+      if(words.size() != 1 || keyword != "ply") return refuse("not 'ply'");
+      continue;
     }
-    if(keyword == "format") words >> format;
-    if(keyword == "element") {
-      std::string name, count;
-      words >> name >> count;
-      elements.push_back({name, 0, {}});
-      if(!parse_header_count(count, elements.back().count) || elements.back().count > file_size) {
-        error = "PLY element '" + name + "' has an invalid count '" + count + "' for a file of " +
+    if(number == 2) {
+      if(words.size() != 3 || keyword != "format") return refuse("not 'format <format> <version>'");
+      format = words[1];
+      if(format != "ascii" && format != "binary_little_endian" && format != "binary_big_endian")
+        return refuse("unknown format");
+      continue;
+    }
+    if(keyword == "comment" || keyword == "obj_info") continue;
+    if(keyword == "end_header" && words.size() == 1) return PLY_Surface_mesh_types(elements, error);
+    if(keyword == "element" && words.size() == 3) {
+      elements.push_back({words[1], 0, {}});
+      if(!parse_header_count(words[2], elements.back().count) || elements.back().count > file_size) {
+        error = "PLY element '" + words[1] + "' has an invalid count '" + words[2] + "' for a file of " +
                 std::to_string(file_size) + " bytes";
         return false;
       }
+      continue;
     }
-    if(keyword == "property") {
-      if(elements.empty()) { error = "PLY property before any element"; return false; }
-      std::string type, count_type;
-      words >> type;
-      PLY_property_layout p;
+    const bool list = words.size() == 5 && words[1] == "list";
+    if(keyword != "property" || (words.size() != 3 && !list)) return refuse("");
+    if(elements.empty()) return refuse("a property before any element");
+    PLY_property_layout p;
+    p.list = list;
+    p.name = words.back();
+    const std::string& type = words[list ? 3 : 1];
+    if(list) {
       bool is_integer = false;
-      if(type == "list") {
-        words >> count_type >> type;
-        p.list = true;
-        p.count_bytes = PLY_type_bytes(count_type, p.count_signed, is_integer);
-        if(p.count_bytes == 0 || !is_integer) { error = "PLY list with count type '" + count_type + "'"; return false; }
-      }
-      words >> p.name;
-      p.bytes = PLY_type_bytes(type, p.item_signed, p.item_integer);
-      if(p.bytes == 0) { error = "unknown PLY property type '" + type + "'"; return false; }
-      if(is_vertex_index(elements.back().name, p) && !p.item_integer) {
-        error = "PLY vertex indices '" + p.name + "' of type '" + type + "'";
-        return false;
-      }
-      elements.back().properties.push_back(p);
+      p.count_bytes = PLY_type_bytes(words[2], p.count_signed, is_integer);
+      if(p.count_bytes == 0 || !is_integer) return refuse("a list count of type '" + words[2] + "'");
     }
+    p.bytes = PLY_type_bytes(type, p.item_signed, p.item_integer);
+    if(p.bytes == 0) return refuse("unknown type '" + type + "'");
+    for(const PLY_property_layout& q : elements.back().properties)
+      if(q.name == p.name) return refuse("a second property '" + p.name + "'");
+    elements.back().properties.push_back(p);
   }
   error = "PLY header without end_header";
   return false;
@@ -191,11 +281,12 @@ inline bool PLY_scalar(std::istream& is, bool binary, bool big_endian, const PLY
     if(!read_binary_count(is, p.bytes, p.item_signed, big_endian, value)) return false;
   } else {
     if(!next_ascii_token(is, token)) return false;
+    if(!is_ascii_number(token, p.item_integer) || (index && token.size() > max_count_digits)) {
+      error = "PLY " + std::string(index ? "vertex index" : "value") + " '" + printable(token) + "' of property '" +
+              p.name + "' is not " + (p.item_integer ? "an integer" : "a number") + " of its type";
+      return false;
+    }
     if(!index) return true;
-    const bool digits = !token.empty() && token.size() <= max_count_digits &&
-                        token.find_first_not_of("0123456789", token[0] == '-' ? 1 : 0) == std::string::npos &&
-                        token != "-";
-    if(!digits) { error = "PLY vertex index '" + token + "' is not an integer"; return false; }
     value = std::stoll(token);
   }
   if(value < 0 || static_cast<unsigned long long>(value) >= vertices) {
@@ -228,7 +319,11 @@ inline bool PLY_body(std::istream& is, unsigned long long file_size, bool binary
           if(binary) ok = read_binary_count(is, p.count_bytes, p.count_signed, big_endian, n);
           else ok = next_ascii_token(is, token) && token.find_first_not_of("0123456789") == std::string::npos &&
                     token.size() <= max_count_digits && (n = std::stoll(token), true);
-          if(!ok || n < 0) { error = "PLY element '" + e.name + "' has a missing or negative list length"; return false; }
+          // CGAL reads an ASCII length into a short for a char type, and casts it to the length's type.
+          if(!ok || n < 0 || static_cast<unsigned long long>(n) > max_list_length(p)) {
+            error = "PLY element '" + e.name + "' has a list length that is missing, negative or beyond its type";
+            return false;
+          }
           // Checked against the whole file here (cheap); skipping the items below finds a file that ends early.
           const unsigned long long need = binary ? static_cast<unsigned long long>(n) * p.bytes : 2 * static_cast<unsigned long long>(n);
           if(need > file_size + 1) {
@@ -301,12 +396,22 @@ inline bool next_OFF_line(std::istream& is, std::string& line)
  * allocate as much memory as the count says (gigabytes for a file of a hundred bytes) or loop for
  * ever, and the `Surface_mesh` reader uses face indices unchecked. This function reads the header and
  * walks the body without storing it, in time linear in the file size and constant memory, and fails if
- * - the header is malformed: a property before any element, an element count that is not a
- *   non-negative integer or is larger than the file, an unknown type, a list count of a non-integer type;
+ * - a header line is not one that \cgal's reader reads as this function does: line 1 `ply`, line 2
+ *   `format <format> <version>`, then only `comment`, `obj_info`, `element <name> <count>`,
+ *   `property <type> <name>`, `property list <count type> <type> <name>` and `end_header` lines, with
+ *   known types, integer list counts, no property before any element and no property named twice in
+ *   one element (the error names the line);
+ * - an element count is not a non-negative integer or is larger than the file;
+ * - a property that the `Surface_mesh` reader takes by name is not of the type it reads it as (x y z nx
+ *   ny nz of one floating-point type, colours uchar, face lists of 32-bit integers, edge and halfedge
+ *   vertices of the type of the last face list), or an element lacks what the reader reads of it;
  * - an element count times the least size of one element (its scalars and list lengths in a binary file,
  *   one token per property in an ASCII one) exceeds the bytes left;
- * - a list length is negative, or more than the bytes left can hold (`n` items of their type's size in
- *   a binary file, `n` tokens in an ASCII one), or the file ends early;
+ * - a list length is negative or beyond its type, or more than the bytes left can hold (`n` items of
+ *   their type's size in a binary file, `n` tokens in an ASCII one), or the file ends early;
+ * - in an ASCII file, a value is not a number that \cgal's reader reads whole (an optional sign and
+ *   digits, and for a floating-point type a decimal point and an exponent), so that the reader takes
+ *   every value from the token this function checked;
  * - a vertex index that the `Surface_mesh` reader uses unchecked (`vertex_indices` or `vertex_index` of
  *   a face, `vertex1` and `vertex2` of an edge, `source` and `target` of a halfedge) is not an integer,
  *   or is negative or not less than the number of vertices before it in the file.
@@ -324,10 +429,6 @@ inline bool check_PLY_file(const std::string& fname, std::string& error)
   std::vector<internal::PLY_element_layout> elements;
   if(!internal::PLY_header(is, file_size, format, elements, error)) return false;
   const bool binary = format != "ascii";
-  if(binary && format != "binary_little_endian" && format != "binary_big_endian") {
-    error = "unknown PLY format '" + format + "'";
-    return false;
-  }
   return internal::PLY_body(is, file_size, binary, format == "binary_big_endian", elements, error);
 }
 
