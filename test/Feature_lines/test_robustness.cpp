@@ -617,6 +617,7 @@ TEST(MeshFileCheck, HonestFilesPass)
   for(const auto& [name, content] : std::vector<std::pair<std::string, std::string> >{
           {"fl_honest.ply", binary_ply_triangle(3)}, {"fl_honest_big_endian.ply", binary_ply_triangle(3, true)},
           {"fl_honest_ascii.ply", ascii_ply_triangle_with_list_length("3")}, {"fl_honest.off", off_triangle},
+          {"fl_honest_colours.off", "COFF\n3 1 0\n0 0 0 1 0 0\n1 0 0 1 0 0\n0 1 0 1 0 0 1\n3 0 1 2 0.5 0.5 0.5\n"},
           {"fl_honest_comments.off", "# c\nOFF # c\n3 1\n0\n# c\n0 0 0\n1 0 0\n0 1 0 # c\n\n3 0 1 2 255 0 0\n"},
           {"fl_other_format.obj", "anything\n"}}) {
     const auto [ok, error] = check(name, content);
@@ -700,6 +701,14 @@ TEST(MeshFileCheck, TruncatedAndMalformedFilesFail)
                                                                    "property uchar red\n", "3 0 1 2 1.5\n")},
           {"fl_word_for_a_float.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nend_header\nnan\n"},
           {"fl_negative_header.off", "OFF\n-3 1 0\n0 0 0\n"},
+          // CGAL 5.5's OFF scanner reads these out of bounds: vertex textures (found by the fuzzer), a colour
+          // missing after a line with one, a colour of two numbers, a negative colour index.
+          {"fl_textures.off", "STOFF\n3 1 0\n0 0 0 0 0\n1 0 0 1 0\n0 1 0 0 1\n3 0 1 2\n"},
+          {"fl_vertex_colour_missing.off", "COFF\n3 1 0\n0 0 0 255 0 0\n1 0 0\n0 1 0 0 255 0\n3 0 1 2\n"},
+          {"fl_face_colour_of_two.off", "COFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2 255 0\n"},
+          {"fl_negative_colour_index.off", "COFF\n3 1 0\n0 0 0 -3\n1 0 0 1\n0 1 0 2\n3 0 1 2\n"},
+          // CGAL's keyword ends at the first character that is not alphanumeric, and consumes it.
+          {"fl_keyword_and_comment.off", "OFF#\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n9 0 1 2\n"},
           {"fl_short_face.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n4 0 1 2\n"}}) {
     const auto [ok, error] = check(name, content);
     EXPECT_FALSE(ok) << name;

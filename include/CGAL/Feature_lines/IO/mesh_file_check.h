@@ -386,6 +386,48 @@ inline bool next_OFF_line(std::istream& is, std::string& line)
   return true;
 }
 
+// The keyword of an OFF header as CGAL 5.5's reader reads it: its first character and the alphanumeric
+// ones after it (at most 41 in all), the character that ends it consumed; true if it is
+// `[ST][C][N][4][n]OFF`, with these prefixes as flags.
+struct OFF_keyword
+{
+  std::string word;
+  bool textures = false, colours = false, normals = false, homogeneous = false, dimension = false;
+};
+
+inline bool read_OFF_keyword(std::istream& is, OFF_keyword& k)
+{
+  char c;
+  if(!is.get(c)) return false;
+  k.word = c;
+  while(k.word.size() < 41 && is.get(c) && std::isalnum(static_cast<unsigned char>(c))) k.word += c;
+  std::size_t j = 0;
+  const auto prefix = [&](const std::string& p) { return k.word.compare(j, p.size(), p) == 0 && (j += p.size(), true); };
+  k.textures = prefix("ST");
+  k.colours = prefix("C");
+  k.normals = prefix("N");
+  k.homogeneous = prefix("4");
+  k.dimension = prefix("n");
+  return k.word.compare(j, std::string::npos, "OFF") == 0;
+}
+
+// The numbers of an OFF line as CGAL 5.5's scanner reads them: up to the first word that is not one.
+inline std::vector<double> OFF_numbers(const std::string& line)
+{
+  std::istringstream words(line);
+  std::vector<double> numbers;
+  for(double d; words >> d;) numbers.push_back(d);
+  return numbers;
+}
+
+// Whether the `count` numbers of `numbers` from `first` are a colour that CGAL 5.5's scanner reads in
+// bounds: an index into its colour table (one non-negative number) or at least three numbers.
+inline bool is_OFF_colour(const std::vector<double>& numbers, std::size_t first, long long count)
+{
+  if(count == 1) return numbers[first] >= 0 && numbers[first] <= std::numeric_limits<int>::max();
+  return count >= 3;
+}
+
 } // namespace internal
 
 /*!
@@ -441,7 +483,9 @@ inline bool check_PLY_file(const std::string& fname, std::string& error)
  * - the header's counts are missing, or its vertex or face count is negative or beyond `int`, or the
  *   numbers they announce (three per vertex and one per face, each at least two bytes in an ASCII file,
  *   four in a binary one) do not fit in the bytes left;
- * - in an ASCII file, a face announces more vertex indices than its line holds;
+ * - in an ASCII file, a face announces more vertex indices than its line holds, or the file has vertex
+ *   textures (`ST`), or colours (`C`) on some lines and not on a later one, or a colour of two numbers
+ *   or a negative colour index (\cgal's reader reads all of these out of bounds);
  * - in a binary file, a face announces more indices than the bytes left hold.
  * A header that is not an OFF header is left to \cgal's reader, which rejects it.
  *
@@ -454,14 +498,15 @@ inline bool check_OFF_file(const std::string& fname, std::string& error)
   std::ifstream is;
   unsigned long long file_size = 0;
   if(!internal::open_and_measure(fname, is, file_size, error)) return false;
-  std::string keyword, word, line;
+  std::string word, line;
   internal::skip_OFF_comments(is);
-  if(!(is >> keyword) || keyword.size() < 3 || keyword.compare(keyword.size() - 3, 3, "OFF") != 0) return true;
-  const bool dimension = keyword.find('n') != std::string::npos;
+  internal::OFF_keyword keyword;
+  if(!internal::read_OFF_keyword(is, keyword)) return true;
+  const bool dimension = keyword.dimension;
   internal::skip_OFF_comments(is);
   if(!std::isdigit(is.peek()) && !dimension) {
     if(!(is >> word) || word != "BINARY") { error = "OFF header without valid vertex, face and edge counts"; return false; }
-    if(keyword != "OFF") { error = "binary " + keyword + " files are not supported"; return false; }
+    if(keyword.word != "OFF") { error = "binary " + keyword.word + " files are not supported"; return false; }
     std::getline(is, line);
     long long counts[3];
     for(long long& c : counts)
@@ -482,6 +527,10 @@ inline bool check_OFF_file(const std::string& fname, std::string& error)
     }
     return true;
   }
+  if(keyword.textures) {
+    error = "ASCII " + keyword.word + " files are not supported (CGAL 5.5 reads their vertex textures out of bounds)";
+    return false;
+  }
   // [dimension] vertices faces edges, read as CGAL's header reads them (edges only for OFF, not SKEL).
   long long counts[4] = {0, 0, 0, 0};
   for(int i = 0; i < 3 + dimension; ++i) is >> counts[i];
@@ -496,17 +545,38 @@ inline bool check_OFF_file(const std::string& fname, std::string& error)
             " faces) exceed the file size";
     return false;
   }
-  for(long long v = 0; v < vertices; ++v)
+  // With colours (COFF), CGAL reads a colour on every line from the first line that has one on.
+  bool vertex_colours = false, face_colours = false;
+  const long long coordinates = (keyword.homogeneous ? 4 : 3) * (keyword.normals ? 2 : 1);
+  for(long long v = 0; v < vertices; ++v) {
     if(!internal::next_OFF_line(is, line)) return true; // short: CGAL's error
+    if(!keyword.colours) continue;
+    const std::vector<double> numbers = internal::OFF_numbers(line);
+    const long long colour = static_cast<long long>(numbers.size()) - coordinates;
+    vertex_colours = vertex_colours || colour != 0;
+    if(vertex_colours && !internal::is_OFF_colour(numbers, coordinates, colour)) {
+      error = "COFF vertex " + std::to_string(v) + " has no colour (one index or at least three numbers)";
+      return false;
+    }
+  }
   for(long long f = 0; f < faces; ++f) {
     if(!internal::next_OFF_line(is, line)) return true;
-    std::istringstream numbers(line);
-    std::vector<std::string> entries;
-    while(numbers >> word) entries.push_back(word);
-    const double n = entries.empty() ? 0. : std::strtod(entries[0].c_str(), nullptr);
-    if(!(n >= 0 && n < double(entries.size()))) {
-      error = "OFF face " + std::to_string(f) + " announces " + entries[0] + " vertices on a line of " +
-              std::to_string(entries.size() - 1) + " numbers";
+    const std::vector<double> numbers = internal::OFF_numbers(line);
+    if(numbers.empty()) return true; // CGAL's error
+    const double n = numbers[0];
+    if(!(n >= 0 && n < double(numbers.size()))) {
+      std::ostringstream announced;
+      announced << n;
+      error = "OFF face " + std::to_string(f) + " announces " + announced.str() + " vertices on a line of " +
+              std::to_string(numbers.size() - 1) + " numbers";
+      return false;
+    }
+    if(!keyword.colours) continue;
+    const std::size_t first = static_cast<std::size_t>(n) + 1;
+    const long long colour = static_cast<long long>(numbers.size() - first);
+    face_colours = face_colours || colour != 0;
+    if(face_colours && !internal::is_OFF_colour(numbers, first, colour)) {
+      error = "COFF face " + std::to_string(f) + " has no colour (one index or at least three numbers)";
       return false;
     }
   }
