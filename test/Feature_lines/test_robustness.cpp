@@ -707,6 +707,8 @@ TEST(MeshFileCheck, TruncatedAndMalformedFilesFail)
           {"fl_vertex_colour_missing.off", "COFF\n3 1 0\n0 0 0 255 0 0\n1 0 0\n0 1 0 0 255 0\n3 0 1 2\n"},
           {"fl_face_colour_of_two.off", "COFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2 255 0\n"},
           {"fl_negative_colour_index.off", "COFF\n3 1 0\n0 0 0 -3\n1 0 0 1\n0 1 0 2\n3 0 1 2\n"},
+          {"fl_colours_and_short.off", "COFF\n4 1 0\n0 0 0\n1 0 0\n0 1 0\n"}, // found by the fuzzer
+          {"fl_colours_and_short_faces.off", "COFF\n3 2 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2 255 0 0"},
           // CGAL's keyword ends at the first character that is not alphanumeric, and consumes it.
           {"fl_keyword_and_comment.off", "OFF#\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n9 0 1 2\n"},
           {"fl_short_face.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n4 0 1 2\n"}}) {

@@ -485,7 +485,8 @@ inline bool check_PLY_file(const std::string& fname, std::string& error)
  *   four in a binary one) do not fit in the bytes left;
  * - in an ASCII file, a face announces more vertex indices than its line holds, or the file has vertex
  *   textures (`ST`), or colours (`C`) on some lines and not on a later one, or a colour of two numbers
- *   or a negative colour index (\cgal's reader reads all of these out of bounds);
+ *   or a negative colour index, or colours and fewer lines of numbers than the header announces
+ *   (\cgal's reader reads all of these out of bounds);
  * - in a binary file, a face announces more indices than the bytes left hold.
  * A header that is not an OFF header is left to \cgal's reader, which rejects it.
  *
@@ -545,11 +546,17 @@ inline bool check_OFF_file(const std::string& fname, std::string& error)
             " faces) exceed the file size";
     return false;
   }
-  // With colours (COFF), CGAL reads a colour on every line from the first line that has one on.
+  // With colours (COFF), CGAL reads a colour on every line from the first line that has one on, also
+  // on a line that it failed to read (at the end of the file, from an empty list of numbers).
   bool vertex_colours = false, face_colours = false;
+  const auto short_file = [&]() {
+    if(!keyword.colours) return true; // CGAL's error
+    error = "COFF file without the lines of numbers that its header announces";
+    return false;
+  };
   const long long coordinates = (keyword.homogeneous ? 4 : 3) * (keyword.normals ? 2 : 1);
   for(long long v = 0; v < vertices; ++v) {
-    if(!internal::next_OFF_line(is, line)) return true; // short: CGAL's error
+    if(!internal::next_OFF_line(is, line)) return short_file();
     if(!keyword.colours) continue;
     const std::vector<double> numbers = internal::OFF_numbers(line);
     const long long colour = static_cast<long long>(numbers.size()) - coordinates;
@@ -560,9 +567,9 @@ inline bool check_OFF_file(const std::string& fname, std::string& error)
     }
   }
   for(long long f = 0; f < faces; ++f) {
-    if(!internal::next_OFF_line(is, line)) return true;
+    if(!internal::next_OFF_line(is, line)) return short_file();
     const std::vector<double> numbers = internal::OFF_numbers(line);
-    if(numbers.empty()) return true; // CGAL's error
+    if(numbers.empty()) return short_file();
     const double n = numbers[0];
     if(!(n >= 0 && n < double(numbers.size()))) {
       std::ostringstream announced;
