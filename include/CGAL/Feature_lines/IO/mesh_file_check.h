@@ -480,7 +480,8 @@ inline bool check_PLY_file(const std::string& fname, std::string& error)
  *
  * \cgal's OFF reader allocates the vertex and face counts of the header, and each face's vertex
  * count, before reading them. This function fails if
- * - the header's counts are missing, or its vertex or face count is negative or beyond `int`, or the
+ * - the header's counts are missing, or its vertex or face count is negative or beyond `int` (its edge
+ *   count beyond half of it), or the
  *   numbers they announce (three per vertex and one per face, each at least two bytes in an ASCII file,
  *   four in a binary one) do not fit in the bytes left;
  * - in an ASCII file, a face announces more vertex indices than its line holds, or the file has vertex
@@ -535,8 +536,10 @@ inline bool check_OFF_file(const std::string& fname, std::string& error)
   // [dimension] vertices faces edges, read as CGAL's header reads them (edges only for OFF, not SKEL).
   long long counts[4] = {0, 0, 0, 0};
   for(int i = 0; i < 3 + dimension; ++i) is >> counts[i];
-  const long long vertices = counts[dimension], faces = counts[dimension + 1];
-  if(!is || vertices < 0 || faces < 0 || vertices > std::numeric_limits<int>::max() || faces > std::numeric_limits<int>::max()) {
+  // CGAL reads the counts as ints and doubles the edge count.
+  const long long vertices = counts[dimension], faces = counts[dimension + 1], edges = counts[dimension + 2];
+  if(!is || vertices < 0 || faces < 0 || edges < 0 || vertices > std::numeric_limits<int>::max() ||
+     faces > std::numeric_limits<int>::max() || edges > std::numeric_limits<int>::max() / 2) {
     error = "OFF header without valid vertex, face and edge counts";
     return false;
   }
