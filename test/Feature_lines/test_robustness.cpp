@@ -701,6 +701,8 @@ TEST(MeshFileCheck, TruncatedAndMalformedFilesFail)
                                                                    "property uchar red\n", "3 0 1 2 1.5\n")},
           {"fl_word_for_a_float.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nend_header\nnan\n"},
           {"fl_negative_header.off", "OFF\n-3 1 0\n0 0 0\n"},
+          {"fl_edge_count_overflow_binary.off", std::string("OFF BINARY\n\0\0\0\3\0\0\0\1\x7f\xff\xff\xff", 23) +
+                                                    std::string(36, '\0') + std::string("\0\0\0\3\0\0\0\0\0\0\0\1\0\0\0\2\0\0\0\0", 20)},
           {"fl_edge_count_overflow.off", "OFF\n3 1 1960723084\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"}, // found by the fuzzer
           // CGAL 5.5's OFF scanner reads these out of bounds: vertex textures (found by the fuzzer), a colour
           // missing after a line with one, a colour of two numbers, a negative colour index.

@@ -513,6 +513,7 @@ inline bool check_OFF_file(const std::string& fname, std::string& error)
     long long counts[3];
     for(long long& c : counts)
       if(!internal::read_binary_count(is, 4, true, true, c) || c < 0) { error = "OFF header with a missing or negative count"; return false; }
+    if(counts[2] > std::numeric_limits<int>::max() / 2) { error = "OFF header edge count beyond half of int"; return false; } // doubled by CGAL
     const unsigned long long need = 4 * (3 * static_cast<unsigned long long>(counts[0]) + static_cast<unsigned long long>(counts[1]));
     if(need > internal::bytes_left(is, file_size)) { error = "OFF header counts exceed the file size"; return false; }
     is.ignore(static_cast<std::streamsize>(12 * counts[0]));
