@@ -25,10 +25,14 @@
 #include <cmath>
 #include <functional>
 #include <cstdio>
+#include <cstring>
 #include <iostream>
 #include <map>
 #include <string>
 #include <vector>
+
+#include <sys/wait.h>
+#include <unistd.h>
 
 #ifndef FEATURE_LINES_DATA_DIR
 #define FEATURE_LINES_DATA_DIR "" // set by CMake to the folder of CGAL's data set
@@ -115,6 +119,34 @@ double ridges_row(const Mesh& noisy, const quality::Polylines& t, const quality:
   return best.f1;
 }
 
+// ridges_row() in a child process, whose F1 comes back through a pipe: CGAL 5.5's Ridges_3 can crash
+// on noisy meshes (a segmentation fault on the noisy uniform drafted boss), which then scores 0.
+double ridges_row_apart(const Mesh& noisy, const quality::Polylines& t, const quality::Protocol& pr, std::size_t n_truth)
+{
+  int fd[2];
+  if(pipe(fd) != 0) return ridges_row(noisy, t, pr, n_truth);
+  std::fflush(stdout);
+  const pid_t child = fork();
+  if(child == 0) {
+    close(fd[0]);
+    const double f1 = ridges_row(noisy, t, pr, n_truth);
+    std::fflush(stdout);
+    const ssize_t written = write(fd[1], &f1, sizeof f1);
+    _exit(written == ssize_t(sizeof f1) ? 0 : 1);
+  }
+  close(fd[1]);
+  double f1 = 0.;
+  const bool read_back = child > 0 && read(fd[0], &f1, sizeof f1) == ssize_t(sizeof f1);
+  close(fd[0]);
+  int status = 0;
+  if(child > 0) waitpid(child, &status, 0);
+  if(!read_back) {
+    std::printf("  CGAL Ridges_3 crashed (%s), scored 0\n", child > 0 && WIFSIGNALED(status) ? strsignal(WTERMSIG(status)) : "no result");
+    return 0.;
+  }
+  return f1;
+}
+
 struct Row { double ours = 0., baseline = 0., ridges = 0., lines_per_chain = 0.; };
 
 // One case: the clean mesh and its true crease chains, at every noise level; a row each.
@@ -140,7 +172,7 @@ std::vector<Row> run_case(const std::string& name, const Mesh& clean, const qual
     std::printf("%-16s %6zu %5.2f | %5.3f %5.3f %5.3f | %5.3f | %4zu/%-3zu %5.2f | sharp %2.0f: %5.3f | %6.2fs\n", name.c_str(),
                 std::size_t(num_vertices(clean)), sigma, s.precision, s.recall, s.f1, fine.f1, s.predicted_polylines,
                 chains.size(), s.fragmentation, best_angle, best, secs);
-    const double ridges = with_ridges ? ridges_row(noisy, t, pr, chains.size()) : 0.;
+    const double ridges = with_ridges ? ridges_row_apart(noisy, t, pr, chains.size()) : 0.;
     rows.push_back({s.f1, best, ridges, chains.empty() ? 0. : double(s.predicted_polylines) / double(chains.size())});
   }
   return rows;
