@@ -52,4 +52,7 @@ if(FEATURE_LINES_SYSTEM_PYTHON)
   add_test(NAME tool_outputs_open_in_vtk
            COMMAND ${FEATURE_LINES_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/vtk_readers.py $<TARGET_FILE:feature_lines>)
   set_tests_properties(tool_outputs_open_in_vtk PROPERTIES SKIP_RETURN_CODE 77 LABELS unit)
+  # The truth of the CAD-exact benchmark (gmsh's Python module, python3-gmsh); skipped (77) without it.
+  add_test(NAME cad_benchmark_truth COMMAND ${FEATURE_LINES_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/cad_cases_check.py)
+  set_tests_properties(cad_benchmark_truth PROPERTIES SKIP_RETURN_CODE 77 LABELS unit)
 endif()
