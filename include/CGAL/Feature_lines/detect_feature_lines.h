@@ -63,12 +63,13 @@ namespace Feature_lines {
  *     limit; what is done on the refined mesh depends on the regime of the input (see the user manual, "Architecture").
  *     Lines are reported on the input surface and the output maps hold the values at the input vertices. 0 disables it.}
  *     \cgalParamType{double >= 0} \cgalParamDefault{0.01} \cgalParamNEnd
- *   \cgalParamNBegin{sharp_edge_angle} \cgalParamDescription{on coarse meshes that are clean, or noisy with a noise
- *     floor that flips normals, the creases are input edges, which lines traced on the refined mesh only run beside:
- *     there the lines are chains of input edges with a dihedral angle of at least this many degrees (and, under noise,
- *     in the canyon of z; see the user manual, "Architecture"). A negative value chooses it: on clean input the gap of
- *     the histogram of the input's dihedral angles, else 30°. T(C) does not filter lines on input edges. 0 traces
- *     valley lines on all meshes.}
+ *   \cgalParamNBegin{sharp_edge_angle} \cgalParamDescription{on clean CAD tessellations, and on coarse meshes that are
+ *     noisy with a noise floor that flips normals, the creases are input edges, which lines traced on the refined mesh
+ *     only run beside: there the lines are chains of input edges with a dihedral angle of at least this many degrees
+ *     (and, under noise, in the canyon of z; see the user manual, "Architecture"). A negative value chooses it: on
+ *     clean input the gap of the histogram of the input's dihedral angles, together with the edges of at least 12°
+ *     that bend alone (no edge beside them bending alike, as the strips of a tessellated fillet do); else 30°. T(C)
+ *     does not filter lines on input edges. 0 traces valley lines on all meshes.}
  *     \cgalParamType{double at most 180} \cgalParamDefault{automatic (-1) with `Measure::NORMALS`, 0 otherwise} \cgalParamNEnd
  *   \cgalParamNBegin{contrast_threshold} \cgalParamDescription{as in `extract_valley_lines()`; the noise floor is that of
  *     the input mesh} \cgalParamDefault{1 with `Measure::NORMALS` (on noisy coarse CAD meshes it drops lines along noisy
