@@ -99,7 +99,7 @@ void run(const std::string& name, const Mesh& m)
   t = Clock::now();
   FL::Default_smoothing_solver u_solver; // copies share their state: these count the iterations' Krylov steps
   FL::Default_canyon_solver z_solver;
-  FL::internal::Ambrosio_tortorelli<FL::internal::Discrete_geometry<Mesh>, FL::Default_smoothing_solver,
+  FL::internal::Ambrosio_tortorelli<FL::internal::Surface_geometry, FL::Default_smoothing_solver,
                                     FL::Default_canyon_solver>
       at(g, std::move(u0), FL::internal::Canyon_parameters(), u_solver, z_solver);
   const double t_setup = since(t);

@@ -257,7 +257,7 @@ std::string regime_name(const Mesh& mesh, double refinement, double sharp_edge_a
 {
   const FL::internal::Discrete_geometry<Mesh> g(mesh, get(CGAL::vertex_point, mesh));
   if(g.number_of_faces() == 0) return "empty";
-  const FL::internal::Mesh_statistics<FL::internal::Discrete_geometry<Mesh> > statistics(g);
+  const FL::internal::Mesh_statistics<FL::internal::Surface_geometry> statistics(g);
   return FL::internal::regime_name(FL::internal::analyze_input(statistics, {refinement, sharp_edge_angle}).regime);
 }
 

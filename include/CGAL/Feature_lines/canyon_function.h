@@ -184,7 +184,8 @@ template <class TriangleMesh, class SmoothingSolver = Default_smoothing_solver, 
 class Canyon_function_stepper
 {
   typedef internal::Discrete_geometry<TriangleMesh> Geometry;
-  typedef internal::Ambrosio_tortorelli<Geometry, SmoothingSolver, CanyonSolver> AT;
+  // on the geometry without the mesh type: the solvers are compiled once for all mesh types
+  typedef internal::Ambrosio_tortorelli<internal::Surface_geometry, SmoothingSolver, CanyonSolver> AT;
 
 public:
   typedef typename boost::graph_traits<TriangleMesh>::vertex_descriptor vertex_descriptor;

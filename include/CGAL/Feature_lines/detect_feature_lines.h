@@ -107,18 +107,19 @@ PolylineOutputIterator detect_feature_lines(const TriangleMesh& tm, PolylineOutp
   internal::Pipeline_settings settings = internal::pipeline_settings(np);
   const auto input = internal::geometry_from_parameters(tm, np, settings.unit);
   if(input.number_of_faces() == 0) return out;
-  const internal::Mesh_statistics<std::decay_t<decltype(input)> > statistics(input);
+  const internal::Surface_geometry& input_core = input; // the stages that need no vertex handles read this
+  const internal::Mesh_statistics<internal::Surface_geometry> statistics(input_core);
   internal::Input_analysis analysis = internal::analyze_input(statistics, settings.request);
   const bool refine = analysis.needs_refined_surface(internal::asks_for_canyon_outputs<NP>());
   const std::unique_ptr<const internal::Refined_surface> fine =
-      refine ? internal::refine_surface(input, analysis.statistics.refinement_levels, settings.unit) : nullptr;
+      refine ? internal::refine_surface(input_core, analysis.statistics.refinement_levels, settings.unit) : nullptr;
   if(refine && !fine) analysis = internal::without_refinement(analysis); // not manifold
   if(settings.valley.contrast_threshold > 0) settings.valley.noise_floor_radians = statistics.median_dihedral_angle_radians();
   timings.geometry = internal::Pipeline_timings::since(start);
 
   const std::vector<std::vector<internal::Vec3> > lines =
       fine ? internal::regime_lines(*fine, input, analysis, settings, np, timings)
-           : internal::regime_lines(internal::Input_surface(input), input, analysis, settings, np, timings);
+           : internal::regime_lines(internal::Input_surface(input_core), input, analysis, settings, np, timings);
 
   double length = 0.;
   internal::write_polylines<typename GT::Point_3>(lines, out, length);

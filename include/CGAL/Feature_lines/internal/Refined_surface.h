@@ -31,14 +31,12 @@ typedef CGAL::Simple_cartesian<double> Refined_kernel;
 typedef CGAL::Surface_mesh<Refined_kernel::Point_3> Refined_mesh;
 
 /// The input's own geometry as the surface of the canyon function: the transfers are identities.
-template <class InputGeometry>
 class Input_surface
 {
 public:
   static constexpr bool is_refined = false;
-  typedef InputGeometry Geometry;
-  explicit Input_surface(const InputGeometry& g) : g_(g) {}
-  const Geometry& geometry() const { return g_; }
+  explicit Input_surface(const Surface_geometry& g) : g_(g) {}
+  const Surface_geometry& geometry() const { return g_; }
   int levels() const { return 0; }
   /// Values per input vertex (rows in the input's index order) on this surface's vertices.
   const Eigen::MatrixXd& to_fine(const Eigen::MatrixXd& at_input) const { return at_input; }
@@ -46,7 +44,7 @@ public:
   const Eigen::MatrixXd& to_input(const Eigen::MatrixXd& at_fine) const { return at_fine; }
 
 private:
-  const Geometry& g_;
+  const Surface_geometry& g_;
 };
 
 /// The input refined `levels` times by midpoint subdivision, its geometry, and the support of each of
@@ -56,14 +54,13 @@ class Refined_surface
 {
 public:
   static constexpr bool is_refined = true;
-  typedef Discrete_geometry<Refined_mesh> Geometry;
   /// Input vertex u is (u, u), the inside of input edge (u < v) is (u, v), the inside of a face (-1, -1).
   typedef std::pair<long, long> Support;
 
   Refined_surface(const Refined_surface&) = delete;
   Refined_surface& operator=(const Refined_surface&) = delete;
 
-  const Geometry& geometry() const { return *geometry_; }
+  const Surface_geometry& geometry() const { return *geometry_; }
   int levels() const { return levels_; }
   std::size_t number_of_input_vertices() const { return input_vertices_; }
   /// The support of each refined vertex, in the order of `vertices(mesh)` (input vertices first).
@@ -105,8 +102,8 @@ public:
     return means;
   }
 
-  template <class InputGeometry>
-  friend std::unique_ptr<const Refined_surface> refine_surface(const InputGeometry&, int, double);
+  template <class T>
+  friend std::unique_ptr<const Refined_surface> refine_surface(const Basic_surface_geometry<T>&, int, double);
 
 private:
   Refined_surface() = default;
@@ -123,7 +120,7 @@ private:
   }
 
   Refined_mesh mesh_;
-  std::optional<Geometry> geometry_;
+  std::optional<Discrete_geometry<Refined_mesh> > geometry_;
   std::size_t input_vertices_ = 0;
   int levels_ = 0;
   std::vector<std::pair<std::size_t, std::size_t> > parents_; // vertex n + k is the midpoint of parents_[k]
@@ -133,8 +130,8 @@ private:
 /// Splits every face of the input of geometry `g` in four, `levels` times, and computes the geometry
 /// of the result (`unit` as in `Discrete_geometry`). Null where the faces do not make a valid
 /// Surface_mesh (non-manifold input): the caller then works on the input.
-template <class InputGeometry>
-std::unique_ptr<const Refined_surface> refine_surface(const InputGeometry& g, int levels, double unit)
+template <class T>
+std::unique_ptr<const Refined_surface> refine_surface(const Basic_surface_geometry<T>& g, int levels, double unit)
 {
   std::unique_ptr<Refined_surface> r(new Refined_surface());
   r->levels_ = levels;

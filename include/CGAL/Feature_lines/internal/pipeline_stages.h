@@ -90,7 +90,7 @@ std::vector<double> solve_canyon(const Surface& surface, const InputGeometry& in
   Canyon_parameters canyon = s.canyon;
   canyon.beta *= a.beta_factor;
   // the solver and its systems are released before the extraction
-  Ambrosio_tortorelli<typename Surface::Geometry, US, ZS> at(
+  Ambrosio_tortorelli<Surface_geometry, US, ZS> at(
       surface.geometry(), std::move(measure.values), canyon, system_solver<US>(np, internal_np::smoothing_solver),
       system_solver<ZS>(np, internal_np::canyon_solver));
   iterate(at, np);
@@ -114,12 +114,13 @@ std::vector<std::vector<Vec3> > regime_lines(const Surface& surface, const Input
 {
   std::vector<double> z;
   if(solves_canyon<NP>(a)) z = solve_canyon(surface, input, a, s, np, t);
+  const Surface_geometry& input_core = input; // what the lines read of the input: no mesh type
   const auto start = Pipeline_timings::Clock::now();
   std::vector<std::vector<Vec3> > lines;
   if(a.regime == Regime::CLEAN_COARSE)
-    lines = input_edge_lines(input, input_edges_without_canyon(input, a.statistics.refinement_levels), a, s.valley);
+    lines = input_edge_lines(input_core, input_edges_without_canyon(input_core, a.statistics.refinement_levels), a, s.valley);
   else if constexpr(Surface::is_refined) {
-    if(a.on_input_edges()) lines = input_edge_lines(input, input_edges_in_canyon(surface, z), a, s.valley);
+    if(a.on_input_edges()) lines = input_edge_lines(input_core, input_edges_in_canyon(surface, z), a, s.valley);
   }
   if(!a.on_input_edges()) lines = extract_valley_polylines(surface.geometry(), z, s.valley);
   t.lines = Pipeline_timings::since(start);

@@ -16,7 +16,7 @@
 #ifndef CGAL_FEATURE_LINES_INTERNAL_VALLEY_EXTRACTION_H
 #define CGAL_FEATURE_LINES_INTERNAL_VALLEY_EXTRACTION_H
 
-#include <CGAL/Feature_lines/internal/Discrete_geometry.h>
+#include <CGAL/Feature_lines/internal/Surface_geometry.h>
 #include <CGAL/Feature_lines/internal/contrast_filter.h>
 #include <CGAL/Feature_lines/internal/corner_split.h>
 #include <CGAL/Feature_lines/internal/dihedral_angles.h>
@@ -107,9 +107,10 @@ inline void check_canyon_values(const std::vector<double>& z, std::size_t n, con
 
 /// Valley polylines of `z` (one value per contiguous vertex index), in input coordinates;
 /// a closed polyline has front()==back(). `saliency_out` (optional) receives T(C) of each line.
-template <class TriangleMesh>
-std::vector<std::vector<Vec3> > extract_valley_polylines(const Discrete_geometry<TriangleMesh>& g,
-                                                         const std::vector<double>& z, const Valley_options& o,
+/// A `Discrete_geometry` of any mesh type converts to `g`: the extraction is compiled once for all.
+template <class T>
+std::vector<std::vector<Vec3> > extract_valley_polylines(const Basic_surface_geometry<T>& g, const std::vector<double>& z,
+                                                         const Valley_options& o,
                                                          std::vector<double>* saliency_out = nullptr)
 {
   check_valley_options(o, "extract_valley_lines");
@@ -132,7 +133,7 @@ std::vector<std::vector<Vec3> > extract_valley_polylines(const Discrete_geometry
   prune_spurs(vg, o.spur_length, h);
   contract_short_links(vg, o.spur_length, h);
 
-  const Contrast_filter<Discrete_geometry<TriangleMesh> > contrast(
+  const Contrast_filter<Basic_surface_geometry<T> > contrast(
       g, vg, min_contrast_radians(g, o.contrast_threshold, o.noise_floor_radians), h_fit);
   return filtered_polylines(vg, o.saliency_threshold, h, contrast, saliency_out);
 }
