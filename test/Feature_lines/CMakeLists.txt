@@ -11,9 +11,10 @@ foreach(src ${FEATURE_LINES_TESTS})
   target_compile_definitions(${t} PRIVATE FEATURE_LINES_DATA_DIR="${FEATURE_LINES_DATA_DIR}")
   gtest_discover_tests(${t} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 endforeach()
-# The tests of the pipeline link its instances (see the top-level CMakeLists.txt).
-feature_lines_use_instances(test_detect)
-feature_lines_use_instances(test_robustness)
+# The tests of the pipeline and of its shared stages link their instances (see the top-level CMakeLists.txt).
+foreach(t test_detect test_robustness test_generic_meshes test_valley_lines test_input_analysis)
+  feature_lines_use_instances(${t})
+endforeach()
 # The pipeline tests also run the command-line tool.
 add_dependencies(test_detect feature_lines)
 target_compile_definitions(test_detect PRIVATE FEATURE_LINES_TOOL="$<TARGET_FILE:feature_lines>")

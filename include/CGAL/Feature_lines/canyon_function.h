@@ -19,6 +19,7 @@
 #include <boost/graph/graph_traits.hpp>
 
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <stdexcept>
 
@@ -141,19 +142,34 @@ double convergence_tolerance(const NP& np)
   return tol;
 }
 
-// Runs the iterations until number_of_iterations, the tolerance on max|Δz|, or the visitor stops.
-template <class AT, class NP>
-void iterate(AT& at, const NP& np)
+/// When the iterations stop: after `iterations`, at a max|Δz| of at most `tolerance`, or when the visitor
+/// returns false (type-erased, so that the loop does not depend on the named-parameter pack).
+struct Iteration_controls
+{
+  unsigned iterations = default_number_of_iterations;
+  double tolerance = 0.;
+  std::function<bool(std::size_t, double)> visitor;
+};
+
+template <class NP>
+Iteration_controls iteration_controls(const NP& np)
 {
   using parameters::choose_parameter;
   using parameters::get_parameter;
-  const unsigned n = choose_parameter(get_parameter(np, CGAL::internal_np::number_of_iterations), default_number_of_iterations);
-  const double tol = convergence_tolerance(np);
-  auto visitor = choose_parameter(get_parameter(np, CGAL::internal_np::visitor),
-                                  [](std::size_t, double) { return true; });
-  for(unsigned k = 0; k < n; ++k) {
+  Iteration_controls c;
+  c.iterations = choose_parameter(get_parameter(np, CGAL::internal_np::number_of_iterations), default_number_of_iterations);
+  c.tolerance = convergence_tolerance(np);
+  c.visitor = choose_parameter(get_parameter(np, CGAL::internal_np::visitor), [](std::size_t, double) { return true; });
+  return c;
+}
+
+// Runs the iterations of `at` (an `Ambrosio_tortorelli` or a `Canyon_function_stepper`) until `c` stops them.
+template <class AT>
+void iterate(AT& at, const Iteration_controls& c)
+{
+  for(unsigned k = 0; k < c.iterations; ++k) {
     const double change = at.step();
-    if(!visitor(at.number_of_iterations(), change) || change <= tol) break;
+    if(!c.visitor(at.number_of_iterations(), change) || change <= c.tolerance) break;
   }
 }
 
@@ -288,7 +304,7 @@ std::size_t compute_canyon_function(const TriangleMesh& tm, VertexMeasureMap u0,
   typedef typename internal::Get_system_solver<NP, internal_np::smoothing_solver_t, Default_smoothing_solver>::type US;
   typedef typename internal::Get_system_solver<NP, internal_np::canyon_solver_t, Default_canyon_solver>::type ZS;
   Canyon_function_stepper<TriangleMesh, US, ZS> stepper(tm, u0, np);
-  internal::iterate(stepper, np);
+  internal::iterate(stepper, internal::iteration_controls(np));
   stepper.write_smoothed(u);
   stepper.write_canyon(z);
   return stepper.number_of_iterations();

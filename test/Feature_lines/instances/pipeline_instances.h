@@ -126,6 +126,27 @@ typedef decltype(FL::parameters::measure(FL::Measure::NORMALS).alpha(0.).beta(0.
       const feature_lines_instances::TM&, feature_lines_instances::Out, const feature_lines_instances::NP&);
 #define FEATURE_LINES_EXTERN_INSTANCE(NP, TM) FEATURE_LINES_INSTANCE(extern, NP, TM)
 
+// The stages that depend on no mesh type and no pack (the solve, the refinement and the valley extraction,
+// on `Surface_geometry`), which every pack and mesh type shares: declared here for every translation unit
+// (a pack or mesh type missing from the lists above then compiles only its own glue), defined in
+// instances_A.cpp (the solve) and instances_B.cpp (the others).
+#define FEATURE_LINES_SHARED_STAGES_A(KEYWORD)                                                               \
+  KEYWORD template CGAL::Feature_lines::internal::Canyon_solution                                           \
+  CGAL::Feature_lines::internal::iterate_canyon<CGAL::Feature_lines::Default_smoothing_solver,              \
+                                                CGAL::Feature_lines::Default_canyon_solver>(                \
+      const CGAL::Feature_lines::internal::Surface_geometry&, Eigen::MatrixXd,                              \
+      const CGAL::Feature_lines::internal::Canyon_parameters&, const CGAL::Feature_lines::Default_smoothing_solver&, \
+      const CGAL::Feature_lines::Default_canyon_solver&, const CGAL::Feature_lines::internal::Iteration_controls&, bool);
+#define FEATURE_LINES_SHARED_STAGES_B(KEYWORD)                                                               \
+  KEYWORD template std::vector<std::vector<CGAL::Feature_lines::internal::Vec3> >                          \
+  CGAL::Feature_lines::internal::extract_valley_polylines<void>(                                           \
+      const CGAL::Feature_lines::internal::Surface_geometry&, const std::vector<double>&,                   \
+      const CGAL::Feature_lines::internal::Valley_options&, std::vector<double>*);                          \
+  KEYWORD template std::unique_ptr<const CGAL::Feature_lines::internal::Refined_surface>                   \
+  CGAL::Feature_lines::internal::refine_surface<void>(const CGAL::Feature_lines::internal::Surface_geometry&, int, double);
+FEATURE_LINES_SHARED_STAGES_A(extern)
+FEATURE_LINES_SHARED_STAGES_B(extern)
+
 // instances_*.cpp define FEATURE_LINES_DEFINE_INSTANCES before including this header.
 #ifndef FEATURE_LINES_DEFINE_INSTANCES
 FEATURE_LINES_INSTANCES_A(FEATURE_LINES_EXTERN_INSTANCE)

@@ -111,15 +111,23 @@ Pipeline_measure pipeline_measure(const Surface& surface, const InputGeometry& i
   }
 }
 
-// Writes z and u (unscaled) of `at`, computed on `surface`, to the output maps of `np`, on the input mesh
-// (geometry `input`).
-template <class InputGeometry, class Surface, class AT, class NP>
-void write_pipeline_outputs(const InputGeometry& input, const Surface& surface, const AT& at, double scale, const NP& np)
+// Writes z and u (unscaled) of `solution`, computed on `surface`, to the output maps of `np`, on the input
+// mesh (geometry `input`).
+template <class InputGeometry, class Surface, class Solution, class NP>
+void write_pipeline_outputs(const InputGeometry& input, const Surface& surface, const Solution& solution, double scale,
+                            const NP& np)
 {
   if constexpr(!parameters::is_default_parameter<NP, internal_np::vertex_canyon_map_t>::value)
-    write_rows(input, surface.to_input(at.canyon()), parameters::get_parameter(np, internal_np::vertex_canyon_map));
+    write_rows(input, surface.to_input(solution.canyon), parameters::get_parameter(np, internal_np::vertex_canyon_map));
   if constexpr(!parameters::is_default_parameter<NP, internal_np::vertex_smoothed_map_t>::value)
-    write_rows(input, surface.to_input(at.smoothed() / scale), parameters::get_parameter(np, internal_np::vertex_smoothed_map));
+    write_rows(input, surface.to_input(solution.smoothed / scale), parameters::get_parameter(np, internal_np::vertex_smoothed_map));
+}
+
+/// Whether `np` asks for u in an output map.
+template <class NP>
+constexpr bool asks_for_smoothed_output()
+{
+  return !parameters::is_default_parameter<NP, internal_np::vertex_smoothed_map_t>::value;
 }
 
 /// Whether `np` asks for u or z in an output map.

@@ -73,6 +73,31 @@ struct Pipeline_timings
   std::size_t iterations = 0;
 };
 
+/// z, and u where `keep_smoothed`, after (3.10)/(3.11) iterated on `g` from `u0`.
+struct Canyon_solution
+{
+  Eigen::VectorXd canyon;
+  Eigen::MatrixXd smoothed;
+  std::size_t iterations = 0;
+};
+
+/// The solve of the pipeline: it depends on no mesh type (`Discrete_geometry` converts to `g`) and on
+/// no named-parameter pack, only on the solvers, so that it is compiled once for all of them (the tests
+/// and examples compile it once in all: test/Feature_lines/instances/pipeline_instances.h).
+template <class US, class ZS>
+Canyon_solution iterate_canyon(const Surface_geometry& g, Eigen::MatrixXd u0, const Canyon_parameters& p,
+                               const US& u_solver, const ZS& z_solver, const Iteration_controls& controls,
+                               bool keep_smoothed)
+{
+  Ambrosio_tortorelli<Surface_geometry, US, ZS> at(g, std::move(u0), p, u_solver, z_solver);
+  iterate(at, controls);
+  Canyon_solution solution;
+  solution.canyon = at.canyon();
+  if(keep_smoothed) solution.smoothed = at.smoothed();
+  solution.iterations = at.number_of_iterations();
+  return solution;
+}
+
 /// z on `surface`: the measure u0 of `np`, then (3.10)/(3.11) iterated with the regime's β and u0
 /// factors; u and z are written to the output maps of `np`.
 template <class Surface, class InputGeometry, class NP>
@@ -90,14 +115,13 @@ std::vector<double> solve_canyon(const Surface& surface, const InputGeometry& in
   Canyon_parameters canyon = s.canyon;
   canyon.beta *= a.beta_factor;
   // the solver and its systems are released before the extraction
-  Ambrosio_tortorelli<Surface_geometry, US, ZS> at(
-      surface.geometry(), std::move(measure.values), canyon, system_solver<US>(np, internal_np::smoothing_solver),
-      system_solver<ZS>(np, internal_np::canyon_solver));
-  iterate(at, np);
-  t.iterations = at.number_of_iterations();
-  write_pipeline_outputs(input, surface, at, measure.scale, np);
+  const Canyon_solution solution =
+      iterate_canyon(surface.geometry(), std::move(measure.values), canyon, system_solver<US>(np, internal_np::smoothing_solver),
+                     system_solver<ZS>(np, internal_np::canyon_solver), iteration_controls(np), asks_for_smoothed_output<NP>());
+  t.iterations = solution.iterations;
+  write_pipeline_outputs(input, surface, solution, measure.scale, np);
   t.canyon = Pipeline_timings::since(start);
-  return std::vector<double>(at.canyon().data(), at.canyon().data() + at.canyon().size());
+  return std::vector<double>(solution.canyon.data(), solution.canyon.data() + solution.canyon.size());
 }
 
 /// Whether the canyon is solved: where the lines read z, or `np` asks for u or z.
