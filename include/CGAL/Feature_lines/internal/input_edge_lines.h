@@ -101,11 +101,12 @@ std::vector<std::vector<Vec3> > input_edge_lines(const InputGeometry& input, con
     return vg.node({0, u, u}, {input.input_points[u], samples.vertex_z[u], {u, u, u}, 1, Vec3::Zero()});
   };
   for(const auto& e : samples.edge_z) {
+    if(in_canyon && !(e.second < th.edge_canyon_z)) continue; // the cheapest test first
     const std::size_t i = std::size_t(e.first.first), j = std::size_t(e.first.second);
     const double angle = edge_dihedral_angle(input, i, j);
     const bool crease = angle >= a.crease_angle_radians ||
                         (a.lone_crease_radians > 0 && angle >= a.lone_crease_radians && bends_alone(input, i, j, angle, th));
-    if((!in_canyon || e.second < th.edge_canyon_z) && crease && (a.min_fold <= 0 || edge_fold(input, i, j) >= a.min_fold))
+    if(crease && (a.min_fold <= 0 || edge_fold(input, i, j) >= a.min_fold))
       vg.add_segment(node(e.first.first), node(e.first.second));
   }
   prune_spurs(vg, o.spur_length, samples.h);
