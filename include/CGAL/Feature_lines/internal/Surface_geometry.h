@@ -61,9 +61,6 @@ struct Index_lists
   std::size_t size() const { return start.size() - 1; }
 };
 
-/// Geometry of one triangle mesh with contiguous vertex and face indices (0..n-1), safe
-/// for meshes with removed elements. Coordinates are stored in double precision and can
-/// be normalized (`p' = scale * (p - center)`) so that results do not depend on units.
 /// Geometry of one triangle surface with contiguous vertex and face indices (0..n-1). Coordinates are
 /// stored in double precision and can be normalized (`p' = scale * (p - center)`) so that results do not
 /// depend on units. Vertices are numbered along a Hilbert curve and faces by their first vertex:

@@ -118,7 +118,8 @@ void write_pipeline_outputs(const InputGeometry& input, const Surface& surface, 
                             const NP& np)
 {
   if constexpr(!parameters::is_default_parameter<NP, internal_np::vertex_canyon_map_t>::value)
-    write_rows(input, surface.to_input(solution.canyon), parameters::get_parameter(np, internal_np::vertex_canyon_map));
+    write_rows(input, surface.to_input(Eigen::Map<const Eigen::VectorXd>(solution.canyon.data(), Eigen::Index(solution.canyon.size()))),
+               parameters::get_parameter(np, internal_np::vertex_canyon_map));
   if constexpr(!parameters::is_default_parameter<NP, internal_np::vertex_smoothed_map_t>::value)
     write_rows(input, surface.to_input(solution.smoothed / scale), parameters::get_parameter(np, internal_np::vertex_smoothed_map));
 }
@@ -134,8 +135,7 @@ constexpr bool asks_for_smoothed_output()
 template <class NP>
 constexpr bool asks_for_canyon_outputs()
 {
-  return !parameters::is_default_parameter<NP, internal_np::vertex_canyon_map_t>::value ||
-         !parameters::is_default_parameter<NP, internal_np::vertex_smoothed_map_t>::value;
+  return !parameters::is_default_parameter<NP, internal_np::vertex_canyon_map_t>::value || asks_for_smoothed_output<NP>();
 }
 
 } // namespace internal

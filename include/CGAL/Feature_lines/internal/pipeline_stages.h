@@ -76,7 +76,7 @@ struct Pipeline_timings
 /// z, and u where `keep_smoothed`, after (3.10)/(3.11) iterated on `g` from `u0`.
 struct Canyon_solution
 {
-  Eigen::VectorXd canyon;
+  std::vector<double> canyon;
   Eigen::MatrixXd smoothed;
   std::size_t iterations = 0;
 };
@@ -92,7 +92,7 @@ Canyon_solution iterate_canyon(const Surface_geometry& g, Eigen::MatrixXd u0, co
   Ambrosio_tortorelli<Surface_geometry, US, ZS> at(g, std::move(u0), p, u_solver, z_solver);
   iterate(at, controls);
   Canyon_solution solution;
-  solution.canyon = at.canyon();
+  solution.canyon.assign(at.canyon().data(), at.canyon().data() + at.canyon().size());
   if(keep_smoothed) solution.smoothed = at.smoothed();
   solution.iterations = at.number_of_iterations();
   return solution;
@@ -115,13 +115,13 @@ std::vector<double> solve_canyon(const Surface& surface, const InputGeometry& in
   Canyon_parameters canyon = s.canyon;
   canyon.beta *= a.beta_factor;
   // the solver and its systems are released before the extraction
-  const Canyon_solution solution =
+  Canyon_solution solution =
       iterate_canyon(surface.geometry(), std::move(measure.values), canyon, system_solver<US>(np, internal_np::smoothing_solver),
                      system_solver<ZS>(np, internal_np::canyon_solver), iteration_controls(np), asks_for_smoothed_output<NP>());
   t.iterations = solution.iterations;
   write_pipeline_outputs(input, surface, solution, measure.scale, np);
   t.canyon = Pipeline_timings::since(start);
-  return std::vector<double>(solution.canyon.data(), solution.canyon.data() + solution.canyon.size());
+  return std::move(solution.canyon);
 }
 
 /// Whether the canyon is solved: where the lines read z, or `np` asks for u or z.
