@@ -69,7 +69,7 @@ private:
  * iterations, it switches for the rest of its life to `Eigen::BiCGSTAB` preconditioned by
  * `Eigen::IncompleteLUT` (fill factor 5; on the slivers of refined CAD meshes it converges in 1 to 4
  * iterations where the diagonal needs hundreds; it is refactorized only once a solve takes more than
- * 6 iterations), and if that fails too, to `Eigen::SimplicialLDLT` (symmetric) or `Eigen::SparseLU`,
+ * 6 iterations, at once for the right-hand sides left), and if that fails too, to `Eigen::SimplicialLDLT` (symmetric) or `Eigen::SparseLU`,
  * refactorized at each call of `factor()`. Either analyses the sparsity pattern once; both run on one
  * thread, with the same results.
  * Copies share their state, as copies of `CGAL::Eigen_solver_traits` do.
@@ -158,8 +158,13 @@ public:
           const Eigen::VectorXd b = B.col(c);
           X.col(c) = s.ilu.solveWithGuess(b, guess.col(c));
           ok = s.ilu.info() == Eigen::Success && internal::all_finite(X.col(c));
-          // Fresh factors take 1 to 4 iterations: more than 6 says they are stale.
-          if(s.ilu.iterations() > 6) s.ilu.preconditioner().refresh();
+          // Fresh factors take 1 to 4 iterations: more than 6 says they are stale. The next columns,
+          // if any, take this matrix's factors (the first matrices of the iterations change most).
+          if(s.ilu.iterations() > 6) {
+            const bool stale = !s.ilu.preconditioner().fresh();
+            s.ilu.preconditioner().refresh();
+            if(stale && ok && c + 1 < B.cols()) ok = s.ilu.factorize(*s.matrix).info() == Eigen::Success;
+          }
         }
         if(ok) return true;
         if(s.ilu.preconditioner().fresh()) break;

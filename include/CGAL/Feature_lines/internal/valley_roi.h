@@ -75,19 +75,16 @@ struct Valley_roi
   }
 };
 
-// The sorted 1-ring of any mesh vertex, from the faces around it.
+// The sorted 1-ring of any mesh vertex: the pattern of its column of the stiffness matrix, which
+// lists the vertices of the faces around it, less itself.
 template <class Geometry>
 void one_ring(const Geometry& g, std::size_t i, std::vector<std::size_t>& r)
 {
+  CGAL_precondition(std::size_t(g.stiffness.cols()) == g.number_of_vertices());
   r.clear();
-  for(std::size_t f : g.vertex_faces[i])
-    for(int c = 0; c < 3; ++c)
-      if(g.faces[f][c] == i) {
-        r.push_back(g.faces[f][(c + 1) % 3]);
-        r.push_back(g.faces[f][(c + 2) % 3]);
-      }
-  std::sort(r.begin(), r.end());
-  r.erase(std::unique(r.begin(), r.end()), r.end());
+  const int* inner = g.stiffness.innerIndexPtr();
+  for(int k = g.stiffness.outerIndexPtr()[i]; k < g.stiffness.outerIndexPtr()[i + 1]; ++k)
+    if(std::size_t(inner[k]) != i) r.push_back(std::size_t(inner[k]));
 }
 
 template <class Geometry>
