@@ -53,7 +53,7 @@ const char* usage =
     "                     [--contrast K] [--sharp-edge-angle DEG] [--quiet]\n"
     "  -o: the lines, in the format of the extension (default INPUT's name .polylines.txt)\n"
     "  --canyon-out: the mesh with z per vertex (PLY: quality, canyon and a white-to-red colour; VTK: scalars canyon)\n"
-    "  --measure: u0 (default normals); --refinement: internal subdivision to a mean edge of F x bbox diagonal (0: off)\n"
+    "  --measure: u0 (default normals); --refinement: internal subdivision to a mean edge of at most F x bbox diagonal (0: off)\n"
     "  --contrast, --sharp-edge-angle: the contrast filter on noisy meshes and the lines on input edges of clean coarse\n"
     "    meshes (defaults 1 and -1, automatic: from the angle histogram, with the normals measure; 0 otherwise; 0: off)\n"
     "  --svg: line drawing of the visible lines for --camera (default: an oblique view of the bounding box)\n"

@@ -258,6 +258,56 @@ TEST(InputAnalysis, MildlyNoisyModeratelyCoarseSphereIsRefined)
   EXPECT_FALSE(a.on_input_edges());
 }
 
+// The mean edge, bounding-box diagonal and face count that the number of subdivisions depends on.
+struct Edge_scale
+{
+  double mean_edge_length, bbox_diagonal;
+  std::size_t faces;
+  std::size_t number_of_faces() const { return faces; }
+};
+
+TEST(InputAnalysis, RefinementLevelsEndAtMostAtTheTargetOrNearestItOnALogScale)
+{
+  const std::size_t max_faces = I::Regime_thresholds().max_refined_faces;
+  // 5% of the diagonal for a target of 1%: 3 halvings end at .625%, 2 at 1.25%, the nearer (ratio 1.25 < 1.6).
+  const Edge_scale five{0.05, 1., 100};
+  EXPECT_EQ(I::refinement_levels(five, 0.01, max_faces), 3);
+  EXPECT_EQ(I::nearer_refinement_levels(five, 0.01, 3), 2);
+  // 3.5%: 2 halvings end at .875%, nearer than 1.75% (ratio 1.14 against 1.75).
+  const Edge_scale three_and_a_half{0.035, 1., 100};
+  EXPECT_EQ(I::refinement_levels(three_and_a_half, 0.01, max_faces), 2);
+  EXPECT_EQ(I::nearer_refinement_levels(three_and_a_half, 0.01, 2), 2);
+  // 1.5%: one halving, kept (at least one where the mean edge is longer than the target).
+  const Edge_scale one_and_a_half{0.015, 1., 100};
+  EXPECT_EQ(I::refinement_levels(one_and_a_half, 0.01, max_faces), 1);
+  EXPECT_EQ(I::nearer_refinement_levels(one_and_a_half, 0.01, 1), 1);
+  // Stopped by the face limit above the target: no level less.
+  const Edge_scale many_faces{0.05, 1., max_faces / 20};
+  EXPECT_EQ(I::refinement_levels(many_faces, 0.01, max_faces), 2);
+  EXPECT_EQ(I::nearer_refinement_levels(many_faces, 0.01, 2), 2);
+}
+
+TEST(InputAnalysis, NoisierInputTakesTheNearerNumberOfRefinements)
+{
+  // A level-2 icosphere (mean edge ~8.6% of the diagonal: 4 halvings to at most 1% end at .54%, 3 at
+  // 1.08%, the nearer).
+  const Mesh sphere = test_meshes::to_mesh<Mesh>(test_meshes::icosphere(2));
+  const Geometry g(sphere, get(CGAL::vertex_point, sphere));
+  const int at_most = I::refinement_levels(g, 0.01, I::Regime_thresholds().max_refined_faces);
+  const int nearer = I::nearer_refinement_levels(g, 0.01, at_most);
+  ASSERT_EQ(nearer, at_most - 1);
+  const double gate = I::Regime_thresholds().coarser_refinement_noise_floor_degrees * CGAL_PI / 180.;
+  for(double sigma : {0.05, 0.4}) {
+    const I::Input_analysis a = analyze(noisy(sphere, sigma));
+    ASSERT_FALSE(std::isnan(a.statistics.noise_floor_radians)) << a;
+    ASSERT_NE(a.regime, I::Regime::CLEAN_COARSE) << a;
+    EXPECT_EQ(a.statistics.refinement_levels, a.statistics.noise_floor_radians >= gate ? nearer : at_most) << a;
+  }
+  // Both cases occur: the sphere's own angles (about 11°) under the gate, and noise of .4 mean edges above it.
+  EXPECT_LT(analyze(noisy(sphere, 0.05)).statistics.noise_floor_radians, gate);
+  EXPECT_GE(analyze(noisy(sphere, 0.4)).statistics.noise_floor_radians, gate);
+}
+
 TEST(InputAnalysis, WithoutRefinementIsFineExceptCleanCoarse)
 {
   const I::Input_analysis a = I::without_refinement(analyze(cube(), {0.01, 0.})); // refined valley lines

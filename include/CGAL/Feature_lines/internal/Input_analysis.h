@@ -50,6 +50,10 @@ struct Regime_thresholds
   // Refinement: midpoint subdivision until the mean edge is at most the `refinement` parameter times
   // the bounding-box diagonal, without exceeding this many faces.
   std::size_t max_refined_faces = 250000;
+  // Noisy input that needs two or more subdivisions gets one fewer where that brings the mean edge nearer
+  // to the target on a log scale (within √2 of it) and the noise floor (median dihedral angle) is at least
+  // this: the noise leaves nothing to resolve at the finer scale, and each level costs 4 times the last.
+  double coarser_refinement_noise_floor_degrees = 18.;
   // On a refined mesh β is multiplied and u0 scaled, so that z reacts to the same jumps per input edge.
   double refined_beta_factor = 4.;
   double refined_measure_factor = 0.5;
@@ -156,6 +160,17 @@ int refinement_levels(const Geometry& g, double relative_edge_length, std::size_
   return levels;
 }
 
+/// `levels` subdivisions of `refinement_levels()` less the last, where that leaves at least one and the
+/// mean edge nearer to `relative_edge_length` times the bounding-box diagonal on a log scale (the last
+/// one brings it to 1/√2 of that or below, the one before ends within √2 of it); otherwise `levels`.
+template <class Geometry>
+int nearer_refinement_levels(const Geometry& g, double relative_edge_length, int levels)
+{
+  if(levels < 2) return levels;
+  const double last = g.mean_edge_length * std::ldexp(1., -levels);
+  return last * std::sqrt(2.) <= relative_edge_length * g.bbox_diagonal ? levels - 1 : levels;
+}
+
 /// Whether dihedral angles (degrees) with this median look noise-free (see `Regime_thresholds`).
 inline bool looks_clean(const std::vector<double>& angles, double median_degrees,
                         const Regime_thresholds& th = Regime_thresholds())
@@ -238,15 +253,19 @@ Input_analysis analyze_input(const Mesh_statistics<Geometry>& statistics, const 
     if(automatic && th.lone_crease_degrees < s.crease_angle_degrees) a.lone_crease_radians = th.lone_crease_degrees * degree;
   } else if(fine) {
     return a;
-  } else if(s.noise_floor_radians >= th.flipped_noise_floor_degrees * degree &&
-            g.mean_edge_length >= th.coarse_mean_edge_fraction * g.bbox_diagonal) {
-    s.crease_angle_degrees = angle_degrees;
-    s.face_quality_quartile = statistics.first_quartile_face_quality();
-    if(s.face_quality_quartile >= th.thin_face_quality) a.regime = Regime::NOISY_COARSE;
-    else {
-      a.regime = Regime::NOISY_COARSE_THIN;
-      s.median_fold = statistics.median_edge_fold();
-      a.min_fold = (std::min)(th.edge_fold_factor * s.median_fold, th.crease_fold_edges * g.mean_edge_length);
+  } else {
+    if(s.noise_floor_radians >= th.coarser_refinement_noise_floor_degrees * degree)
+      s.refinement_levels = nearer_refinement_levels(g, request.refinement, s.refinement_levels);
+    if(s.noise_floor_radians >= th.flipped_noise_floor_degrees * degree &&
+       g.mean_edge_length >= th.coarse_mean_edge_fraction * g.bbox_diagonal) {
+      s.crease_angle_degrees = angle_degrees;
+      s.face_quality_quartile = statistics.first_quartile_face_quality();
+      if(s.face_quality_quartile >= th.thin_face_quality) a.regime = Regime::NOISY_COARSE;
+      else {
+        a.regime = Regime::NOISY_COARSE_THIN;
+        s.median_fold = statistics.median_edge_fold();
+        a.min_fold = (std::min)(th.edge_fold_factor * s.median_fold, th.crease_fold_edges * g.mean_edge_length);
+      }
     }
   }
   a.crease_angle_radians = std::isnan(s.crease_angle_degrees) ? 0. : s.crease_angle_degrees * degree;
