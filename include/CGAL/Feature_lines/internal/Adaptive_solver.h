@@ -70,8 +70,8 @@ private:
  * `Eigen::IncompleteLUT` (fill factor 5; on the slivers of refined CAD meshes it converges in 1 to 4
  * iterations where the diagonal needs hundreds; it is refactorized only once a solve takes more than
  * 6 iterations, at once for the right-hand sides left), and if that fails too, to
- * `Eigen::SimplicialLDLT` (symmetric) or `Eigen::SparseLU`, refactorized at each call of `factor()`. Either analyses the sparsity pattern once; both run on one
- * thread, with the same results.
+ * `Eigen::SimplicialLDLT` (symmetric) or `Eigen::SparseLU`, refactorized at each call of `factor()`.
+ * Either analyses the sparsity pattern once; both run on one thread, with the same results.
  * Copies share their state, as copies of `CGAL::Eigen_solver_traits` do.
  */
 class Adaptive_sparse_solver

@@ -47,11 +47,8 @@ double normal_jump_radians(const Geometry& g, std::size_t i, const Vec3& across,
     const std::size_t v = w.front[k];
     const double s = (g.point(v) - g.point(i)).dot(across);
     if(std::abs(s) > r * Valley_tuning::contrast_band_fraction) side[s > 0] += g.ring_area[v] * w.normal[v];
-    // The 1-ring of v: the pattern of its stiffness column (v itself is stamped already).
-    for(int k = g.stiffness.outerIndexPtr()[v]; k < g.stiffness.outerIndexPtr()[v + 1]; ++k) {
-      const std::size_t j = std::size_t(g.stiffness.innerIndexPtr()[k]);
-      if(w.stamp[j] != w.tag && (g.point(j) - g.point(i)).squaredNorm() <= r * r) { w.stamp[j] = w.tag; w.front.push_back(j); }
-    }
+    for(int j : stiffness_column(g, v)) // the 1-ring of v, and v itself, stamped already
+      if(w.stamp[j] != w.tag && (g.point(j) - g.point(i)).squaredNorm() <= r * r) { w.stamp[j] = w.tag; w.front.push_back(std::size_t(j)); }
   }
   if(side[0].squaredNorm() == 0. || side[1].squaredNorm() == 0.) return 0.;
   return std::acos((std::max)(-1., (std::min)(1., side[0].normalized().dot(side[1].normalized()))));
