@@ -3,7 +3,8 @@
 // paper's Table 5.1, with CGAL's detect_sharp_edges and, up to 250K vertices, Ridges_3 (jet fitting
 // + crest lines, ridges_baseline.h) measured in the same run.
 //
-// Usage: performance_benchmark [--loop K] MESH ...   (each mesh, then K Loop subdivisions of it)
+// Usage: performance_benchmark [--loop K] [--symmetric] MESH ...   (each mesh, then K Loop subdivisions of
+// it; --symmetric: the symmetric u-system, Smoothing_discretization::SYMMETRIC, in every run)
 #include "ridges_baseline.h"
 
 #include <CGAL/Feature_lines/detect_feature_lines.h>
@@ -33,6 +34,8 @@ namespace FL = CGAL::Feature_lines;
 typedef std::chrono::steady_clock Clock;
 
 namespace {
+
+FL::Smoothing_discretization discretization = FL::Smoothing_discretization::PAPER;
 
 double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
@@ -69,7 +72,7 @@ void run(const std::string& name, const Mesh& m)
   const double rss_before = status_mb("VmRSS:");
   auto t = Clock::now();
   std::vector<std::vector<K::Point_3> > out;
-  FL::detect_feature_lines(m, std::back_inserter(out));
+  FL::detect_feature_lines(m, std::back_inserter(out), FL::parameters::discretization(discretization));
   const double t_total = since(t);
   const double mb_total = peak_reset && rss_before >= 0 ? status_mb("VmHWM:") - rss_before : -1.;
 
@@ -77,9 +80,10 @@ void run(const std::string& name, const Mesh& m)
   std::vector<std::vector<K::Point_3> > out_1;
   t = Clock::now();
 #ifdef CGAL_LINKED_WITH_TBB
-  tbb::task_arena(1).execute([&] { FL::detect_feature_lines(m, std::back_inserter(out_1)); });
+  tbb::task_arena(1).execute(
+      [&] { FL::detect_feature_lines(m, std::back_inserter(out_1), FL::parameters::discretization(discretization)); });
 #else
-  FL::detect_feature_lines(m, std::back_inserter(out_1));
+  FL::detect_feature_lines(m, std::back_inserter(out_1), FL::parameters::discretization(discretization));
 #endif
   const double t_total_1 = since(t);
   const bool same = out == out_1;
@@ -97,11 +101,13 @@ void run(const std::string& name, const Mesh& m)
     u0.row(Eigen::Index(i)) = (0.5 / FL::default_edge_length_unit) * g.vertex_normal(i).transpose();
   const double t_measure = since(t);
   t = Clock::now();
+  FL::internal::Canyon_parameters canyon_parameters;
+  canyon_parameters.discretization = discretization;
   FL::Default_smoothing_solver u_solver; // copies share their state: these count the iterations' Krylov steps
   FL::Default_canyon_solver z_solver;
   FL::internal::Ambrosio_tortorelli<FL::internal::Surface_geometry, FL::Default_smoothing_solver,
                                     FL::Default_canyon_solver>
-      at(g, std::move(u0), FL::internal::Canyon_parameters(), u_solver, z_solver);
+      at(g, std::move(u0), canyon_parameters, u_solver, z_solver);
   const double t_setup = since(t);
   t = Clock::now();
   const int iterations = int(FL::internal::default_number_of_iterations);
@@ -148,6 +154,7 @@ int main(int argc, char** argv)
   for(int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if(a == "--loop" && i + 1 < argc) loops = std::stoi(argv[++i]);
+    else if(a == "--symmetric") discretization = FL::Smoothing_discretization::SYMMETRIC;
     else paths.push_back(a);
   }
   std::printf("%-22s %8s %8s | %6s %6s %6s | %7s (%5s %5s %5s %5s) %4s %4s | %6s | %7s | %7s %-4s | %6s | %7s %7s | %s | %s\n",

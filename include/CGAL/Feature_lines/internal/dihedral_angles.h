@@ -50,20 +50,28 @@ double edge_dihedral_angle(const Geometry& g, std::size_t i, std::size_t j)
   return std::acos(edge_dihedral_cosine(g, i, j));
 }
 
+// `value(i, j)` for the edges (i, j) of every `stride`-th face of g, three per face, in parallel.
+template <class Geometry, class EdgeValue>
+std::vector<double> sampled_face_edge_values(const Geometry& g, std::size_t stride, const EdgeValue& value)
+{
+  const std::size_t n = (g.faces.size() + stride - 1) / stride;
+  std::vector<double> v(3 * n);
+  parallel_for_each_index(std::ptrdiff_t(n), [&](std::ptrdiff_t k) {
+    const auto& t = g.faces[std::size_t(k) * stride];
+    for(int c = 0; c < 3; ++c) v[3 * std::size_t(k) + std::size_t(c)] = value(t[c], t[(c + 1) % 3]);
+  });
+  return v;
+}
+
 // The noise floor: the median dihedral angle over the edges of g (about 0 on a clean CAD mesh, whose
 // flat parts dominate; tens of degrees under vertex noise). The arc cosine decreases, so the median
-// angle is that of the median cosine: one arc cosine, not one per edge. The cosines are computed in
-// parallel, each edge from the face where it runs from its lower to its higher index.
+// angle is that of the median cosine: one arc cosine, not one per edge. Each edge is taken from the
+// face where it runs from its lower to its higher index.
 template <class Geometry>
 double median_dihedral_angle(const Geometry& g)
 {
-  const std::size_t nf = g.faces.size();
-  std::vector<double> c(3 * nf);
-  parallel_for_each_index(std::ptrdiff_t(nf), [&](std::ptrdiff_t fi) {
-    const auto& t = g.faces[std::size_t(fi)];
-    for(int k = 0; k < 3; ++k)
-      c[3 * std::size_t(fi) + std::size_t(k)] = t[k] < t[(k + 1) % 3] ? edge_dihedral_cosine(g, t[k], t[(k + 1) % 3])
-                                                                       : std::numeric_limits<double>::quiet_NaN();
+  std::vector<double> c = sampled_face_edge_values(g, 1, [&](std::size_t i, std::size_t j) {
+    return i < j ? edge_dihedral_cosine(g, i, j) : std::numeric_limits<double>::quiet_NaN();
   });
   c.erase(std::remove_if(c.begin(), c.end(), [](double x) { return std::isnan(x); }), c.end());
   if(c.empty()) return 0.;
@@ -75,25 +83,21 @@ double median_dihedral_angle(const Geometry& g)
 // The share of the interior edges of g flatter than `degrees` (0 without interior edges): about half on
 // a clean CAD tessellation, whose planar faces are split into exactly coplanar triangles; about 0 on
 // scans and smooth or noisy surfaces. Estimated from the edges of at most `max_faces` faces evenly
-// spread over the mesh (a share of tens of percent does not need every edge), in parallel.
+// spread over the mesh (a share of tens of percent does not need every edge). An edge counts from both
+// sides where both its faces are sampled: no bias.
 template <class Geometry>
 double flat_edge_share(const Geometry& g, double degrees, std::size_t max_faces = 50000)
 {
   const double flat_cosine = std::cos(degrees * CGAL_PI / 180.);
   const std::size_t stride = (std::max)(std::size_t(1), g.faces.size() / max_faces);
-  const std::size_t n = (g.faces.size() + stride - 1) / stride;
-  std::vector<signed char> flat(3 * n, -1); // -1: not counted here, 0: bent, 1: flat
-  parallel_for_each_index(std::ptrdiff_t(n), [&](std::ptrdiff_t k) {
-    const auto& t = g.faces[std::size_t(k) * stride];
-    for(int c = 0; c < 3; ++c) {
-      std::size_t face[2];
-      const std::size_t i = t[c], j = t[(c + 1) % 3];
-      if(edge_faces(g, i, j, face) == 2) // both sides count it where both faces are sampled: no bias
-        flat[3 * std::size_t(k) + std::size_t(c)] = g.face_normal(face[0]).dot(g.face_normal(face[1])) > flat_cosine;
-    }
+  const std::vector<double> c = sampled_face_edge_values(g, stride, [&](std::size_t i, std::size_t j) {
+    std::size_t face[2];
+    return edge_faces(g, i, j, face) == 2 ? g.face_normal(face[0]).dot(g.face_normal(face[1]))
+                                          : std::numeric_limits<double>::quiet_NaN(); // border: not counted
   });
-  const auto counted = std::count_if(flat.begin(), flat.end(), [](signed char c) { return c >= 0; });
-  return counted == 0 ? 0. : double(std::count(flat.begin(), flat.end(), 1)) / double(counted);
+  const auto counted = std::count_if(c.begin(), c.end(), [](double x) { return !std::isnan(x); });
+  return counted == 0 ? 0. : double(std::count_if(c.begin(), c.end(), [&](double x) { return x > flat_cosine; })) /
+                             double(counted);
 }
 
 } // namespace internal
