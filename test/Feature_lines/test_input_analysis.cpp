@@ -308,6 +308,46 @@ TEST(InputAnalysis, NoisierInputTakesTheNearerNumberOfRefinements)
   EXPECT_GE(analyze(noisy(sphere, 0.4)).statistics.noise_floor_radians, gate);
 }
 
+// The refinement that one subdivision answers, for a mean edge `ratio` times the target.
+I::Analysis_request request_for(const Mesh& m, double ratio)
+{
+  const Geometry g(m, get(CGAL::vertex_point, m));
+  return {g.mean_edge_length / g.bbox_diagonal / ratio, -1.};
+}
+
+TEST(InputAnalysis, MildNoiseOnAUniformMeshNearTheTargetIsNotRefined)
+{
+  const I::Regime_thresholds th;
+  const double gate = th.single_refinement_noise_floor_degrees * CGAL_PI / 180.;
+  const Mesh sphere = test_meshes::to_mesh<Mesh>(test_meshes::icosphere(4));
+  const Mesh mild = noisy(sphere, 0.1), heavy = noisy(sphere, 0.8);
+  // A mean edge 1.2 times the target: none is the nearer level, and the run is fine with no factors.
+  const I::Input_analysis a = analyze(mild, request_for(mild, 1.2));
+  ASSERT_LT(a.statistics.noise_floor_radians, gate) << a;
+  EXPECT_EQ(a.statistics.refinement_levels, 0) << a;
+  EXPECT_EQ(a.regime, I::Regime::FINE) << a;
+  EXPECT_EQ(a.beta_factor, 1.);
+  EXPECT_EQ(a.measure_factor, 1.);
+  // 1.6 times the target: one subdivision is the nearer level.
+  EXPECT_EQ(analyze(mild, request_for(mild, 1.6)).statistics.refinement_levels, 1);
+  // Heavy noise keeps the subdivision.
+  const I::Input_analysis b = analyze(heavy, request_for(heavy, 1.2));
+  ASSERT_GE(b.statistics.noise_floor_radians, gate) << b;
+  EXPECT_EQ(b.statistics.refinement_levels, 1) << b;
+  EXPECT_EQ(b.regime, I::Regime::REFINED) << b;
+  // So does a graded mesh (a level-3 and a level-5 sphere side by side: the mean edge 1.2 times the median).
+  test_meshes::Soup two = test_meshes::icosphere(3), fine = test_meshes::icosphere(5);
+  const std::size_t offset = two.points.size();
+  for(const auto& p : fine.points) two.points.push_back({p[0] + 3., p[1], p[2]});
+  for(const auto& t : fine.triangles) two.triangles.push_back({t[0] + offset, t[1] + offset, t[2] + offset});
+  const Mesh graded = noisy(test_meshes::to_mesh<Mesh>(two), 0.1);
+  const Geometry gg(graded, get(CGAL::vertex_point, graded));
+  ASSERT_GT(gg.mean_edge_length, th.uniform_edge_ratio * I::Mesh_statistics<Geometry>(gg).median_edge_length());
+  const I::Input_analysis c = analyze(graded, request_for(graded, 1.2));
+  ASSERT_LT(c.statistics.noise_floor_radians, gate) << c;
+  EXPECT_EQ(c.statistics.refinement_levels, 1) << c;
+}
+
 TEST(InputAnalysis, WithoutRefinementIsFineExceptCleanCoarse)
 {
   const I::Input_analysis a = I::without_refinement(analyze(cube(), {0.01, 0.})); // refined valley lines

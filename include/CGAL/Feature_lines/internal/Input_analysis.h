@@ -54,6 +54,13 @@ struct Regime_thresholds
   // to the target on a log scale (within √2 of it) and the noise floor (median dihedral angle) is at least
   // this: the noise leaves nothing to resolve at the finer scale, and each level costs 4 times the last.
   double coarser_refinement_noise_floor_degrees = 18.;
+  // Noisy input that needs one subdivision gets none where that is the nearer level (its mean edge within
+  // √2 of the target), its noise floor is below `single_refinement_noise_floor_degrees` and its edges are
+  // uniform (the mean edge at most `uniform_edge_ratio` times the median): the refined run's factors below
+  // smooth as much as a coarser mesh would, which flattens creases of 40° under mild noise; they pay off
+  // under heavy noise, and on graded meshes, whose small faces carry noise of the mean edge's size.
+  double single_refinement_noise_floor_degrees = 35.;
+  double uniform_edge_ratio = 1.1;
   // On a refined mesh β is multiplied and u0 scaled, so that z reacts to the same jumps per input edge.
   double refined_beta_factor = 4.;
   double refined_measure_factor = 0.5;
@@ -171,6 +178,20 @@ int nearer_refinement_levels(const Geometry& g, double relative_edge_length, int
   return last * std::sqrt(2.) <= relative_edge_length * g.bbox_diagonal ? levels - 1 : levels;
 }
 
+/// Whether noisy input that needs `levels` = 1 subdivision is better run without: its mean edge is within √2
+/// of `relative_edge_length` times the bounding-box diagonal (no subdivision is the nearer level on a log
+/// scale), its noise floor is below `single_refinement_noise_floor_degrees` and its edges are uniform (the
+/// mean at most `uniform_edge_ratio` times the median) (see `Regime_thresholds`).
+template <class Geometry>
+bool drops_single_refinement(const Mesh_statistics<Geometry>& statistics, double relative_edge_length, int levels,
+                             const Regime_thresholds& th = Regime_thresholds())
+{
+  const Geometry& g = statistics.geometry();
+  return levels == 1 && g.mean_edge_length <= std::sqrt(2.) * relative_edge_length * g.bbox_diagonal &&
+         statistics.median_dihedral_angle_radians() < th.single_refinement_noise_floor_degrees * CGAL_PI / 180. &&
+         g.mean_edge_length <= th.uniform_edge_ratio * statistics.median_edge_length();
+}
+
 /// Whether dihedral angles (degrees) with this median look noise-free (see `Regime_thresholds`).
 inline bool looks_clean(const std::vector<double>& angles, double median_degrees,
                         const Regime_thresholds& th = Regime_thresholds())
@@ -256,6 +277,12 @@ Input_analysis analyze_input(const Mesh_statistics<Geometry>& statistics, const 
   } else {
     if(s.noise_floor_radians >= th.coarser_refinement_noise_floor_degrees * degree)
       s.refinement_levels = nearer_refinement_levels(g, request.refinement, s.refinement_levels);
+    if(drops_single_refinement(statistics, request.refinement, s.refinement_levels, th)) {
+      s.refinement_levels = 0; // noisy and fine: valley lines of z on the input itself
+      a.regime = Regime::FINE;
+      a.beta_factor = a.measure_factor = 1.;
+      return a;
+    }
     if(s.noise_floor_radians >= th.flipped_noise_floor_degrees * degree &&
        g.mean_edge_length >= th.coarse_mean_edge_fraction * g.bbox_diagonal) {
       s.crease_angle_degrees = angle_degrees;

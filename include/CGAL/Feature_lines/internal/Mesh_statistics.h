@@ -128,6 +128,20 @@ public:
     return *median_fold_;
   }
 
+  /// The median length of the face edges (0 without faces), in input units; on a uniform mesh about the
+  /// mean edge length, under noise too, and smaller than it on a graded mesh.
+  double median_edge_length() const
+  {
+    if(!median_edge_) {
+      std::vector<double> lengths;
+      lengths.reserve(3 * g_.faces.size());
+      for(const auto& t : g_.faces)
+        for(int c = 0; c < 3; ++c) lengths.push_back((g_.input_points[t[c]] - g_.input_points[t[(c + 1) % 3]]).stableNorm());
+      median_edge_ = lengths.empty() ? 0. : nth(lengths, lengths.size() / 2);
+    }
+    return *median_edge_;
+  }
+
 private:
   static double nth(std::vector<double>& v, std::size_t k)
   {
@@ -136,7 +150,7 @@ private:
   }
 
   const Geometry& g_;
-  mutable std::optional<double> median_angle_, quality_quartile_, median_fold_;
+  mutable std::optional<double> median_angle_, quality_quartile_, median_fold_, median_edge_;
   mutable std::optional<std::vector<double> > angles_;
 };
 
