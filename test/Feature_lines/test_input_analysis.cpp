@@ -303,6 +303,9 @@ TEST(InputAnalysis, NoisierInputTakesTheNearerNumberOfRefinements)
     ASSERT_NE(a.regime, I::Regime::CLEAN_COARSE) << a;
     EXPECT_EQ(a.statistics.refinement_levels, a.statistics.noise_floor_radians >= gate ? nearer : at_most) << a;
   }
+  // Under the gate the ROI threshold is widened, above it not.
+  EXPECT_EQ(analyze(noisy(sphere, 0.05)).roi_factor, I::Regime_thresholds().refined_mild_noise_roi_factor);
+  EXPECT_EQ(analyze(noisy(sphere, 0.4)).roi_factor, 1.);
   // Both cases occur: the sphere's own angles (about 11°) under the gate, and noise of .4 mean edges above it.
   EXPECT_LT(analyze(noisy(sphere, 0.05)).statistics.noise_floor_radians, gate);
   EXPECT_GE(analyze(noisy(sphere, 0.4)).statistics.noise_floor_radians, gate);
@@ -328,6 +331,7 @@ TEST(InputAnalysis, MildNoiseOnAUniformMeshNearTheTargetIsNotRefined)
   EXPECT_EQ(a.regime, I::Regime::FINE) << a;
   EXPECT_EQ(a.beta_factor, 1.);
   EXPECT_EQ(a.measure_factor, 1.);
+  EXPECT_EQ(a.roi_factor, 1.);
   // 1.6 times the target: one subdivision is the nearer level.
   EXPECT_EQ(analyze(mild, request_for(mild, 1.6)).statistics.refinement_levels, 1);
   // Heavy noise keeps the subdivision.

@@ -61,7 +61,7 @@ namespace Feature_lines {
  *   \cgalParamNBegin{refinement} \cgalParamDescription{a coarse mesh is split by midpoint subdivision (the surface
  *     is unchanged) until its mean edge length is at most this fraction of the bounding-box diagonal, within a face
  *     limit (on noisy input, one subdivision less where two or more are needed and that ends nearer to it on a
- *     log scale); what is done on the refined mesh depends on the regime of the input (see the user manual,
+ *     log scale, and none for a uniform mildly noisy mesh within √2 of it); what is done on the refined mesh depends on the regime of the input (see the user manual,
  *     "Architecture").
  *     Lines are reported on the input surface and the output maps hold the values at the input vertices. 0 disables it.}
  *     \cgalParamType{double >= 0} \cgalParamDefault{0.01} \cgalParamNEnd
@@ -88,7 +88,9 @@ namespace Feature_lines {
  *     discretization, edge_length_unit, sparse_linear_solver, smoothing_solver, canyon_solver}
  *     \cgalParamDescription{as in `compute_canyon_function()`} \cgalParamNEnd
  *   \cgalParamNBegin{roi_threshold, saliency_threshold, interpolation, snap_to_vertices, gap_bridging, spur_length}
- *     \cgalParamDescription{as in `extract_valley_lines()`; T(C) does not filter lines on input edges (see `sharp_edge_angle`)} \cgalParamNEnd
+ *     \cgalParamDescription{as in `extract_valley_lines()`; T(C) does not filter lines on input edges (see `sharp_edge_angle`);
+ *     on refined input under mild noise (a median dihedral angle below 18°) the ROI threshold is multiplied by 4/3, as the
+ *     refined run's factors make the valleys of z shallower (see the user manual, "Architecture")} \cgalParamNEnd
  *   \cgalParamNBegin{vertex_point_map, geom_traits} \cgalParamDescription{as usual in \cgal} \cgalParamNEnd
  * \cgalNamedParamsEnd
  *

@@ -64,6 +64,10 @@ struct Regime_thresholds
   // On a refined mesh β is multiplied and u0 scaled, so that z reacts to the same jumps per input edge.
   double refined_beta_factor = 4.;
   double refined_measure_factor = 0.5;
+  // Refined input under mild noise (a noise floor below `coarser_refinement_noise_floor_degrees`) has the
+  // ROI threshold ϵ multiplied by this: the factors above make the valleys of z shallower, and mild noise
+  // makes few valleys of that depth.
+  double refined_mild_noise_roi_factor = 4. / 3.; // ϵ .15 → .2 with the default
 
   // Clean input (`looks_clean`): a median dihedral angle below `clean_noise_floor_degrees`, or at least
   // `clean_flat_share` of the interior edges below `flat_edge_degrees`, or less than
@@ -140,6 +144,7 @@ struct Input_analysis
   double min_fold = 0.;             // and their least fold, in input units (0: no fold test)
   double beta_factor = 1.;          // applied to β
   double measure_factor = 1.;       // applied to u0
+  double roi_factor = 1.;           // applied to the ROI threshold ϵ
 
   bool refines() const { return statistics.refinement_levels > 0; }
   bool on_input_edges() const { return regime == Regime::CLEAN_COARSE || regime == Regime::NOISY_COARSE || regime == Regime::NOISY_COARSE_THIN; }
@@ -277,10 +282,12 @@ Input_analysis analyze_input(const Mesh_statistics<Geometry>& statistics, const 
   } else {
     if(s.noise_floor_radians >= th.coarser_refinement_noise_floor_degrees * degree)
       s.refinement_levels = nearer_refinement_levels(g, request.refinement, s.refinement_levels);
+    else
+      a.roi_factor = th.refined_mild_noise_roi_factor;
     if(drops_single_refinement(statistics, request.refinement, s.refinement_levels, th)) {
       s.refinement_levels = 0; // noisy and fine: valley lines of z on the input itself
       a.regime = Regime::FINE;
-      a.beta_factor = a.measure_factor = 1.;
+      a.beta_factor = a.measure_factor = a.roi_factor = 1.;
       return a;
     }
     if(s.noise_floor_radians >= th.flipped_noise_floor_degrees * degree &&
@@ -305,7 +312,7 @@ inline Input_analysis without_refinement(const Input_analysis& a)
 {
   Input_analysis b = a.regime == Regime::CLEAN_COARSE ? a : Input_analysis();
   b.statistics = a.statistics;
-  b.beta_factor = b.measure_factor = 1.;
+  b.beta_factor = b.measure_factor = b.roi_factor = 1.;
   if(b.regime == Regime::FINE) b.statistics.refinement_levels = 0;
   return b;
 }
@@ -322,6 +329,7 @@ inline std::ostream& operator<<(std::ostream& os, const Input_analysis& a)
   if(a.lone_crease_radians > 0) os << ", lone creases from " << a.lone_crease_radians * 180. / CGAL_PI << " deg";
   if(!std::isnan(s.face_quality_quartile)) os << ", face quality quartile " << s.face_quality_quartile;
   if(!std::isnan(s.median_fold)) os << ", median fold " << s.median_fold << ", least fold " << a.min_fold;
+  if(a.roi_factor != 1.) os << ", ROI threshold x " << a.roi_factor;
   return os << ")";
 }
 

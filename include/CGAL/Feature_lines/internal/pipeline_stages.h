@@ -146,7 +146,11 @@ std::vector<std::vector<Vec3> > regime_lines(const Surface& surface, const Input
   else if constexpr(Surface::is_refined) {
     if(a.on_input_edges()) lines = input_edge_lines(input_core, input_edges_in_canyon(surface, z), a, s.valley);
   }
-  if(!a.on_input_edges()) lines = extract_valley_polylines(surface.geometry(), z, s.valley);
+  if(!a.on_input_edges()) {
+    Valley_options valley = s.valley;
+    valley.roi_threshold *= a.roi_factor;
+    lines = extract_valley_polylines(surface.geometry(), z, valley);
+  }
   t.lines = Pipeline_timings::since(start);
   return lines;
 }
