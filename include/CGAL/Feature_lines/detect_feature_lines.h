@@ -61,8 +61,8 @@ namespace Feature_lines {
  *   \cgalParamNBegin{refinement} \cgalParamDescription{a coarse mesh is split by midpoint subdivision (the surface
  *     is unchanged) until its mean edge length is at most this fraction of the bounding-box diagonal, within a face
  *     limit (on noisy input, one subdivision less where two or more are needed and that ends nearer to it on a
- *     log scale, and none for a uniform mildly noisy mesh within √2 of it); what is done on the refined mesh depends on the regime of the input (see the user manual,
- *     "Architecture").
+ *     log scale, and none for a uniform mildly noisy mesh within √2 of it); what is done on the refined mesh
+ *     depends on the regime of the input (see the user manual, "Architecture").
  *     Lines are reported on the input surface and the output maps hold the values at the input vertices. 0 disables it.}
  *     \cgalParamType{double >= 0} \cgalParamDefault{0.01} \cgalParamNEnd
  *   \cgalParamNBegin{sharp_edge_angle} \cgalParamDescription{on clean CAD tessellations, and on coarse meshes that are

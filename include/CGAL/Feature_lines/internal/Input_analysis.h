@@ -280,16 +280,16 @@ Input_analysis analyze_input(const Mesh_statistics<Geometry>& statistics, const 
   } else if(fine) {
     return a;
   } else {
+    if(drops_single_refinement(statistics, request.refinement, s.refinement_levels, th)) {
+      s.refinement_levels = 0; // noisy and fine: valley lines of z on the input itself
+      a.regime = Regime::FINE;
+      a.beta_factor = a.measure_factor = 1.;
+      return a;
+    }
     if(s.noise_floor_radians >= th.coarser_refinement_noise_floor_degrees * degree)
       s.refinement_levels = nearer_refinement_levels(g, request.refinement, s.refinement_levels);
     else
       a.roi_factor = th.refined_mild_noise_roi_factor;
-    if(drops_single_refinement(statistics, request.refinement, s.refinement_levels, th)) {
-      s.refinement_levels = 0; // noisy and fine: valley lines of z on the input itself
-      a.regime = Regime::FINE;
-      a.beta_factor = a.measure_factor = a.roi_factor = 1.;
-      return a;
-    }
     if(s.noise_floor_radians >= th.flipped_noise_floor_degrees * degree &&
        g.mean_edge_length >= th.coarse_mean_edge_fraction * g.bbox_diagonal) {
       s.crease_angle_degrees = angle_degrees;
