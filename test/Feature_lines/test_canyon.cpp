@@ -275,13 +275,21 @@ TEST(Canyon, BlockKrylovSolvesEveryColumnToTheTolerance)
     FL::internal::Csr_matrix csr;
     csr.assign(a);
     FL::internal::Block_krylov krylov;
-    const bool ok = symmetric ? krylov.conjugate_gradient(csr, b, x, 1e-10, 500) : krylov.bicgstab(csr, b, x, 1e-10, 500);
-    ASSERT_TRUE(ok) << (symmetric ? "CG" : "BiCGSTAB");
-    for(int c = 0; c < 3; ++c) {
-      const double r = (b.col(c) - a * x.col(c)).norm();
-      EXPECT_LE(r, 1e-10 * b.col(c).norm() + 1e-300) << "column " << c << (symmetric ? " CG" : " BiCGSTAB");
+    // Work vectors in double (1e-10) and in single precision (the default 1e-5): either way the true
+    // residual, computed here in double, meets the tolerance.
+    const Eigen::MatrixXd guess = x;
+    for(double tolerance : {1e-10, 1e-5}) {
+      x = guess;
+      const bool ok = symmetric ? krylov.conjugate_gradient(csr, b, x, tolerance, 500)
+                                : krylov.bicgstab(csr, b, x, tolerance, 500);
+      ASSERT_TRUE(ok) << (symmetric ? "CG" : "BiCGSTAB") << " to " << tolerance;
+      for(int c = 0; c < 3; ++c) {
+        const double r = (b.col(c) - a * x.col(c)).norm();
+        EXPECT_LE(r, tolerance * b.col(c).norm() + 1e-300)
+            << "column " << c << (symmetric ? " CG" : " BiCGSTAB") << " to " << tolerance;
+      }
+      EXPECT_EQ(x.col(1).cwiseAbs().maxCoeff(), 0.);
     }
-    EXPECT_EQ(x.col(1).cwiseAbs().maxCoeff(), 0.);
     // A matrix not in compressed form gives the same operator.
     Eigen::SparseMatrix<double> loose = a;
     loose.uncompress();

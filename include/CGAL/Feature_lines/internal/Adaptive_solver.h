@@ -65,7 +65,9 @@ private:
  * preconditioned by the diagonal and started from the previous solution, to a relative residual
  * of `tolerance()` (default \f$10^{-5}\f$); several right-hand sides share each pass over the
  * matrix (`solve_columns()`), and the loops run in parallel with TBB, with results that do not
- * depend on the number of threads. If that does not converge within `max_krylov_iterations()`
+ * depend on the number of threads. At a tolerance of \f$10^{-6}\f$ or more, the Krylov work
+ * vectors are stored in single precision (the vector passes move half the bytes); the solution,
+ * the matrix, the products and the sums stay in double precision. If that does not converge within `max_krylov_iterations()`
  * iterations, it switches for the rest of its life to `Eigen::BiCGSTAB` preconditioned by
  * `Eigen::IncompleteLUT` (fill factor 5; on the slivers of refined CAD meshes it converges in 1 to 4
  * iterations where the diagonal needs hundreds; it is refactorized only once a solve takes more than

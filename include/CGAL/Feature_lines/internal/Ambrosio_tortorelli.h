@@ -91,7 +91,7 @@ public:
   /// (Taken by value: pass a temporary or `std::move` it, and the measure is not copied.)
   Ambrosio_tortorelli(const Geometry& g, Eigen::MatrixXd u0, const Canyon_parameters& p,
                       const USolver& u_solver, const ZSolver& z_solver)
-    : g_(g), gradient_factor_(coarse_face_gradient_factors(g)), p_(p), u0_(std::move(u0)), u_(u0_),
+    : g_(g), gradient_factor_(uneven_factors_or_none(coarse_face_gradient_factors(g))), p_(p), u0_(std::move(u0)), u_(u0_),
       z_storage_(Eigen::MatrixXd::Ones(Eigen::Index(g.number_of_vertices()), 1)), z_(z_storage_.data(), z_storage_.rows()),
       u_system_(u_solver, g.stiffness, values_, "u-system (3.10)"),
       z_system_(z_solver, g.stiffness, values_, "z-system (3.11)")
@@ -148,42 +148,41 @@ public:
   const Canyon_parameters& parameters() const { return p_; }
   const Step_timings& timings() const { return timings_; }
 
-  /// Σ_channels |∇u_c|² at each vertex with the vertex gradients (3.5).
-  Eigen::VectorXd squared_gradient_norm(const Eigen::MatrixXd& u) const
-  {
-    Eigen::VectorXd s(u.rows());
-    constexpr Eigen::Index max_fused = 4;
-    if(u.cols() > max_fused) {
-      parallel_for_each_index(s.size(), [&](std::ptrdiff_t i) {
-        double sum = 0.;
-        for(Eigen::Index c = 0; c < u.cols(); ++c) sum += g_.vertex_gradient(std::size_t(i), u.col(c)).squaredNorm();
-        s[i] = sum;
-      });
-      return s;
-    }
-    // The same sums as `vertex_gradient()` per channel, in one pass over the faces for all channels.
-    const Eigen::Index k = u.cols();
-    parallel_for_each_index(s.size(), [&](std::ptrdiff_t i) {
-      Vec3 grad[max_fused];
-      for(Eigen::Index c = 0; c < k; ++c) grad[c].setZero();
-      for(std::size_t f : g_.vertex_faces[std::size_t(i)]) {
-        const auto& t = g_.faces[f];
-        const auto& h = g_.hat_gradient[f];
-        for(Eigen::Index c = 0; c < k; ++c) {
-          const double u2 = u(Eigen::Index(t[2]), c);
-          grad[c] += g_.face_area[f] * ((u(Eigen::Index(t[0]), c) - u2) * h[0] + (u(Eigen::Index(t[1]), c) - u2) * h[1]);
-        }
-      }
-      const double a = g_.ring_area[std::size_t(i)];
-      double sum = 0.;
-      for(Eigen::Index c = 0; c < k; ++c) sum += (a > 0 ? Vec3(grad[c] / a) : Vec3::Zero()).squaredNorm();
-      s[i] = sum;
-    });
-    return s;
-  }
-
 private:
   double inverse(double a) const { return a > 0 ? 1. / a : 0.; }
+
+  // Σ_channels |∇u_c(v_i)|² with the vertex gradients (3.5): the sums of `vertex_gradient()` per
+  // channel, in one pass over the faces of i for up to `max_fused` channels.
+  double squared_gradient_norm(std::size_t i, const Eigen::MatrixXd& u) const
+  {
+    constexpr Eigen::Index max_fused = 4;
+    const Eigen::Index k = u.cols();
+    double sum = 0.;
+    if(k > max_fused) {
+      for(Eigen::Index c = 0; c < k; ++c) sum += g_.vertex_gradient(i, u.col(c)).squaredNorm();
+      return sum;
+    }
+    Vec3 grad[max_fused];
+    for(Eigen::Index c = 0; c < k; ++c) grad[c].setZero();
+    for(std::size_t f : g_.vertex_faces[i]) {
+      const auto& t = g_.faces[f];
+      const auto& h = g_.hat_gradient[f];
+      for(Eigen::Index c = 0; c < k; ++c) {
+        const double u2 = u(Eigen::Index(t[2]), c);
+        grad[c] += g_.face_area[f] * ((u(Eigen::Index(t[0]), c) - u2) * h[0] + (u(Eigen::Index(t[1]), c) - u2) * h[1]);
+      }
+    }
+    const double a = g_.ring_area[i];
+    for(Eigen::Index c = 0; c < k; ++c) sum += (a > 0 ? Vec3(grad[c] / a) : Vec3::Zero()).squaredNorm();
+    return sum;
+  }
+
+  // The factors of coarse_face_gradient_factors(), or none where all are 1 (a mesh of even faces).
+  static std::vector<double> uneven_factors_or_none(std::vector<double> factor)
+  {
+    if(std::all_of(factor.begin(), factor.end(), [](double f) { return f == 1.; })) factor = {};
+    return factor;
+  }
 
   // x holds x^n; makes it the Krylov solver's starting guess for x^{n+1}: x^n + (x^n - x^{n-1}) after the
   // first iteration (the solution moves smoothly in pseudo-time, so this saves Krylov iterations), and
@@ -358,18 +357,19 @@ private:
   {
     const double at = p_.alpha * p_.time_step, bt = p_.beta * p_.time_step;
     const Sparse_matrix& K = g_.stiffness;
-    const Eigen::VectorXd grad2 = squared_gradient_norm(u_);
     parallel_for_each_index(z_.size(), [&](std::ptrdiff_t i) {
       for(Eigen::Index k = K.outerIndexPtr()[i]; k < K.outerIndexPtr()[i + 1]; ++k)
         A[k] = p_.epsilon * at * K.valuePtr()[k];
       const double m = g_.mixed_area[std::size_t(i)];
       const double w = m > 0 ? m : 1.; // a vertex without area keeps the unscaled row of (3.11)
-      A[z_system_.diagonal_position(i)] += w * (1. + at / p_.epsilon + (m > 0 ? bt * gradient_factor_[std::size_t(i)] * grad2[i] : 0.));
+      const double f = gradient_factor_.empty() ? 1. : gradient_factor_[std::size_t(i)];
+      A[z_system_.diagonal_position(i)] +=
+          w * (1. + at / p_.epsilon + (m > 0 ? bt * f * squared_gradient_norm(std::size_t(i), u_) : 0.));
     });
   }
 
   const Geometry& g_;
-  const std::vector<double> gradient_factor_; // of |∇u|² in (3.11), coarse_face_gradient_factors()
+  const std::vector<double> gradient_factor_; // of |∇u|² in (3.11), coarse_face_gradient_factors(); empty if all 1
   Canyon_parameters p_;
   Eigen::MatrixXd u0_, u_;
   Eigen::MatrixXd z_storage_;     // z, as the n x 1 matrix the solver writes in place

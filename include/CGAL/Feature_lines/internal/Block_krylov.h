@@ -5,7 +5,9 @@
 // Krylov path of `Adaptive_sparse_solver`. Why not Eigen's: one pass over the matrix serves every
 // channel of u, the vector updates are fused with the products, and the loops run in parallel
 // over fixed blocks of rows (TBB when CGAL is linked with it). Every reduction is summed block by
-// block in a fixed order, so the result is the same with any number of threads.
+// block in a fixed order, so the result is the same with any number of threads. The work vectors
+// are kept in single precision when the tolerance allows it (`single_precision_work_tolerance`);
+// the solution, the matrix and every product and sum stay in double.
 
 #ifndef CGAL_FEATURE_LINES_INTERNAL_BLOCK_KRYLOV_H
 #define CGAL_FEATURE_LINES_INTERNAL_BLOCK_KRYLOV_H
@@ -20,6 +22,7 @@
 #include <array>
 #include <cmath>
 #include <memory>
+#include <type_traits>
 #include <vector>
 
 namespace CGAL {
@@ -106,8 +109,8 @@ public:
   /// columns, each summed in the same order as `row_times()`, hence the same bits. `Preconditioned`:
   /// row i of A D^-1 instead (D the diagonal), the product with the Jacobi-preconditioned vector D^-1 x
   /// without storing it; each term is a_ij (d_j^-1 x_j), the bits of the stored vector's product.
-  template <bool Preconditioned = false>
-  void row_times_all(Eigen::Index i, const Columns& x, double* out) const
+  template <bool Preconditioned = false, class Dense> // Dense: a matrix or map of doubles or floats
+  void row_times_all(Eigen::Index i, const Dense& x, double* out) const
   {
     switch(x.cols()) {
     case 1: row_times_fixed<1, Preconditioned>(i, x, out); return;
@@ -115,10 +118,10 @@ public:
     case 3: row_times_fixed<3, Preconditioned>(i, x, out); return;
     default:
       for(Eigen::Index c = 0; c < x.cols(); ++c) {
-        const double* xc = x.data() + c * x.outerStride();
+        const auto* xc = x.data() + c * x.outerStride();
         double s = 0.;
         for(int k = row_start_[i]; k < row_start_[i + 1]; ++k) {
-          const double xj = xc[column_[k]];
+          const double xj = double(xc[column_[k]]);
           s += value_[k] * (Preconditioned ? inverse_diagonal_[std::size_t(column_[k])] * xj : xj);
         }
         out[c] = s;
@@ -134,20 +137,20 @@ public:
   }
 
 private:
-  template <int K, bool Preconditioned>
-  void row_times_fixed(Eigen::Index i, const Columns& x, double* out) const
+  template <int K, bool Preconditioned, class Dense>
+  void row_times_fixed(Eigen::Index i, const Dense& x, double* out) const
   {
-    const double* x0 = x.data();
+    const auto* x0 = x.data();
     const Eigen::Index n = x.outerStride();
     double s[K] = {};
     for(int k = row_start_[i]; k < row_start_[i + 1]; ++k) {
       const double a = value_[k];
-      const double* xj = x0 + column_[k];
+      const auto* xj = x0 + column_[k];
       if constexpr(Preconditioned) {
         const double d = inverse_diagonal_[std::size_t(column_[k])];
-        for(int c = 0; c < K; ++c) s[c] += a * (d * xj[c * n]);
+        for(int c = 0; c < K; ++c) s[c] += a * (d * double(xj[c * n]));
       } else {
-        for(int c = 0; c < K; ++c) s[c] += a * xj[c * n];
+        for(int c = 0; c < K; ++c) s[c] += a * double(xj[c * n]);
       }
     }
     for(int c = 0; c < K; ++c) out[c] = s[c];
@@ -206,6 +209,11 @@ private:
   std::vector<double> own_value_;
 };
 
+/// Relative residuals of at least this are reached with the Krylov work vectors in single precision:
+/// it is 16 times float's unit roundoff (2^-24), the relative error of a stored entry. The vector
+/// passes then move half the bytes; the solution, the matrix and every product and sum stay double.
+constexpr double single_precision_work_tolerance = 1e-6;
+
 /// Reusable vectors and per-block partial sums of the Krylov iterations.
 class Block_krylov
 {
@@ -216,18 +224,46 @@ public:
   bool conjugate_gradient(const Csr_matrix& A, const RightHandSides& b, Eigen::MatrixXd& x, double tolerance,
                           int max_iterations)
   {
+    return tolerance >= single_precision_work_tolerance
+               ? conjugate_gradient_with<float>(A, b, x, tolerance, max_iterations)
+               : conjugate_gradient_with<double>(A, b, x, tolerance, max_iterations);
+  }
+
+  /// The same contract for a general (non-symmetric) matrix, with BiCGSTAB.
+  template <class RightHandSides> // a matrix or an expression
+  bool bicgstab(const Csr_matrix& A, const RightHandSides& b, Eigen::MatrixXd& x, double tolerance,
+                int max_iterations)
+  {
+    return tolerance >= single_precision_work_tolerance ? bicgstab_with<float>(A, b, x, tolerance, max_iterations)
+                                                        : bicgstab_with<double>(A, b, x, tolerance, max_iterations);
+  }
+
+  /// Krylov iterations done so far, all calls together (for the benchmarks).
+  std::size_t total_iterations() const { return iterations_; }
+
+  /// Makes `other` use this object's work vectors: for solvers that never run at the same time, such
+  /// as those of the u- and z-systems (the z-system's 3 vectors then cost nothing).
+  void share_work_vectors_with(Block_krylov& other) { other.work_ = work_; }
+
+private:
+  // W: the scalar of the work vectors. Each entry is rounded to W where it is stored and read back
+  // as a double, so the arithmetic is that of doubles on the stored values.
+  template <class W, class RightHandSides>
+  bool conjugate_gradient_with(const Csr_matrix& A, const RightHandSides& b, Eigen::MatrixXd& x, double tolerance,
+                               int max_iterations)
+  {
     const Eigen::Index n = A.rows(), k = b.cols();
-    resize(n, k, 3, 3);
-    // The preconditioned residual z = D^-1 r is formed where it is read, not stored (the same bits).
-    Eigen::Map<Eigen::MatrixXd> r = work(0), p = work(1), q = work(2);
+    resize<W>(n, k, 3, 3);
+    // The preconditioned residual z = D^-1 r is formed where it is read, not stored.
+    auto r = work<W>(0), p = work<W>(1), q = work<W>(2);
     // r = b - A x, p = z; sums (r, z), (r, r), (b, b)
     run_product(A, x, 3, [&](Eigen::Index i, Eigen::Index c, double ax, double* s) {
       const double bi = b(i, c); // read once: b may be an expression
-      r(i, c) = bi - ax;
-      const double z = A.inverse_diagonal(i) * r(i, c);
-      p(i, c) = z;
-      s[0] += r(i, c) * z;
-      s[1] += r(i, c) * r(i, c);
+      const double ri = r(i, c) = W(bi - ax);
+      const double z = A.inverse_diagonal(i) * ri;
+      p(i, c) = W(z);
+      s[0] += ri * z;
+      s[1] += ri * ri;
       s[2] += bi * bi;
     });
     std::vector<double> rz = column_sums(0), bound = column_sums(2);
@@ -236,8 +272,8 @@ public:
     for(double& t : bound) t *= tolerance * tolerance;
     for(int it = 0; it < max_iterations && any(active); ++it, ++iterations_) {
       run_product(A, p, 1, [&](Eigen::Index i, Eigen::Index c, double ap, double* s) { // q = A p, (p, q)
-        q(i, c) = ap;
-        s[0] += p(i, c) * q(i, c);
+        const double qi = q(i, c) = W(ap);
+        s[0] += double(p(i, c)) * qi;
       }, active);
       const std::vector<double> pq = column_sums(0);
       std::vector<double> alpha(std::size_t(k), 0.);
@@ -247,10 +283,10 @@ public:
           alpha[c] = rz[c] / pq[c];
         }
       run(n, k, 2, [&](Eigen::Index i, Eigen::Index c, double* s) {
-        x(i, c) += alpha[std::size_t(c)] * p(i, c);
-        r(i, c) -= alpha[std::size_t(c)] * q(i, c);
-        s[0] += r(i, c) * (A.inverse_diagonal(i) * r(i, c));
-        s[1] += r(i, c) * r(i, c);
+        x(i, c) += alpha[std::size_t(c)] * double(p(i, c));
+        const double ri = r(i, c) = W(double(r(i, c)) - alpha[std::size_t(c)] * double(q(i, c)));
+        s[0] += ri * (A.inverse_diagonal(i) * ri);
+        s[1] += ri * ri;
       }, active);
       const std::vector<double> rz_new = column_sums(0);
       const std::vector<char> still = not_converged(column_sums(1), bound);
@@ -261,27 +297,26 @@ public:
       }
       rz = rz_new;
       run(n, k, 0, [&](Eigen::Index i, Eigen::Index c, double*) {
-        p(i, c) = A.inverse_diagonal(i) * r(i, c) + beta[std::size_t(c)] * p(i, c);
+        p(i, c) = W(A.inverse_diagonal(i) * double(r(i, c)) + beta[std::size_t(c)] * double(p(i, c)));
       }, active);
     }
     return !any(active) && all_finite(x);
   }
 
-  /// The same contract for a general (non-symmetric) matrix, with BiCGSTAB.
-  template <class RightHandSides> // a matrix or an expression
-  bool bicgstab(const Csr_matrix& A, const RightHandSides& b, Eigen::MatrixXd& x, double tolerance,
-                int max_iterations)
+  template <class W, class RightHandSides>
+  bool bicgstab_with(const Csr_matrix& A, const RightHandSides& b, Eigen::MatrixXd& x, double tolerance,
+                     int max_iterations)
   {
     const Eigen::Index n = A.rows(), k = b.cols();
-    resize(n, k, 3, 5);
+    resize<W>(n, k, 3, 5);
     // Right-preconditioned by D: the vectors D^-1 p and D^-1 s are formed inside the passes that read
-    // them, not stored (2 fewer vectors, the same bits).
-    Eigen::Map<Eigen::MatrixXd> r = work(0), r_hat = work(1), p = work(2), v = work(3), t = work(4);
+    // them, not stored.
+    auto r = work<W>(0), r_hat = work<W>(1), p = work<W>(2), v = work<W>(3), t = work<W>(4);
     // r = r_hat = p = b - A x: the first iteration's p = r + β(p - ωv) with p = v = 0, without that pass
     run_product(A, x, 3, [&](Eigen::Index i, Eigen::Index c, double ax, double* s) {
       const double bi = b(i, c); // read once: b may be an expression
-      r(i, c) = r_hat(i, c) = p(i, c) = bi - ax;
-      s[0] += r(i, c) * r(i, c);
+      const double ri = r(i, c) = r_hat(i, c) = p(i, c) = W(bi - ax);
+      s[0] += ri * ri;
       s[1] += bi * bi;
     });
     std::vector<double> rho = column_sums(0), bound = column_sums(1);
@@ -298,11 +333,11 @@ public:
         }
       if(it > 0)
         run(n, k, 0, [&](Eigen::Index i, Eigen::Index c, double*) { // p = r + β(p - ωv)
-          p(i, c) = r(i, c) + beta[std::size_t(c)] * (p(i, c) - omega[std::size_t(c)] * v(i, c));
+          p(i, c) = W(double(r(i, c)) + beta[std::size_t(c)] * (double(p(i, c)) - omega[std::size_t(c)] * double(v(i, c))));
         }, active);
       run_product(A, p, 1, [&](Eigen::Index i, Eigen::Index c, double ay, double* s) { // v = A D^-1 p, (r_hat, v)
-        v(i, c) = ay;
-        s[0] += r_hat(i, c) * v(i, c);
+        const double vi = v(i, c) = W(ay);
+        s[0] += double(r_hat(i, c)) * vi;
       }, active, true);
       const std::vector<double> rv = column_sums(0);
       for(std::size_t c = 0; c < kk; ++c)
@@ -311,21 +346,21 @@ public:
           alpha[c] = rho[c] / rv[c];
         }
       run(n, k, 0, [&](Eigen::Index i, Eigen::Index c, double*) { // s = r - αv (in r)
-        r(i, c) -= alpha[std::size_t(c)] * v(i, c);
+        r(i, c) = W(double(r(i, c)) - alpha[std::size_t(c)] * double(v(i, c)));
       }, active);
       run_product(A, r, 2, [&](Eigen::Index i, Eigen::Index c, double az, double* s) { // t = A D^-1 s, (t, s), (t, t)
-        t(i, c) = az;
-        s[0] += t(i, c) * r(i, c);
-        s[1] += t(i, c) * t(i, c);
+        const double ti = t(i, c) = W(az);
+        s[0] += ti * double(r(i, c));
+        s[1] += ti * ti;
       }, active, true);
       const std::vector<double> ts = column_sums(0), tt = column_sums(1);
       for(std::size_t c = 0; c < kk; ++c) omega[c] = tt[c] > 0 ? ts[c] / tt[c] : 0.;
       run(n, k, 2, [&](Eigen::Index i, Eigen::Index c, double* s) { // x += α D^-1 p + ω D^-1 s, r = s - ωt
-        const double d = A.inverse_diagonal(i);
-        x(i, c) += alpha[std::size_t(c)] * (d * p(i, c)) + omega[std::size_t(c)] * (d * r(i, c));
-        r(i, c) -= omega[std::size_t(c)] * t(i, c);
-        s[0] += r(i, c) * r(i, c);
-        s[1] += r_hat(i, c) * r(i, c);
+        const double d = A.inverse_diagonal(i), si = double(r(i, c));
+        x(i, c) += alpha[std::size_t(c)] * (d * double(p(i, c))) + omega[std::size_t(c)] * (d * si);
+        const double ri = r(i, c) = W(si - omega[std::size_t(c)] * double(t(i, c)));
+        s[0] += ri * ri;
+        s[1] += double(r_hat(i, c)) * ri;
       }, active);
       const std::vector<char> still = not_converged(column_sums(0), bound);
       const std::vector<double> rho_new = column_sums(1);
@@ -339,14 +374,6 @@ public:
     return !any(active) && all_finite(x);
   }
 
-  /// Krylov iterations done so far, all calls together (for the benchmarks).
-  std::size_t total_iterations() const { return iterations_; }
-
-  /// Makes `other` use this object's work vectors: for solvers that never run at the same time, such
-  /// as those of the u- and z-systems (the z-system's 3 vectors then cost nothing).
-  void share_work_vectors_with(Block_krylov& other) { other.work_ = work_; }
-
-private:
   static std::vector<double> scaled(std::vector<double> v, double f)
   {
     for(double& t : v) t *= f;
@@ -360,14 +387,28 @@ private:
     return a;
   }
 
+  // Up to 5 work vectors of each precision, shared by the solvers of one `Canyon_function`; a run
+  // uses those of one precision only.
+  struct Work_vectors
+  {
+    std::array<std::vector<float>, 5> single;
+    std::array<std::vector<double>, 5> full;
+  };
+  template <class W> std::array<std::vector<W>, 5>& buffers()
+  {
+    if constexpr(std::is_same<W, float>::value) return work_->single;
+    else return work_->full;
+  }
+
   // The first `vectors` work vectors, n x k (conjugate gradients use 3 of them, BiCGSTAB 5). Their
   // buffers only grow, so that a shared one serves both systems without an allocation per solve.
+  template <class W>
   void resize(Eigen::Index n, Eigen::Index k, int sums, std::size_t vectors)
   {
     for(std::size_t v = 0; v < vectors; ++v) {
-      std::vector<double>& buffer = (*work_)[v];
+      std::vector<W>& buffer = buffers<W>()[v];
       if(buffer.size() < std::size_t(n * k)) {
-        std::vector<double>().swap(buffer); // not copied into the larger one
+        std::vector<W>().swap(buffer); // not copied into the larger one
         buffer.resize(std::size_t(n * k));
       }
     }
@@ -375,6 +416,13 @@ private:
     blocks_ = number_of_blocks(n);
     k_ = k;
     partial_.reserve(std::size_t(blocks_ * k * sums));
+  }
+
+  // Work vector q as an n x k matrix (after `resize()`).
+  template <class W>
+  Eigen::Map<Eigen::Matrix<W, Eigen::Dynamic, Eigen::Dynamic> > work(std::size_t q)
+  {
+    return {buffers<W>()[q].data(), n_, k_};
   }
 
   // Columns with b = 0 have the solution 0 (a relative residual is undefined there).
@@ -406,8 +454,8 @@ private:
 
   // `run()` for a pass that needs A x: row by row, f(i, c, (A x)(i, c), sums of block) for each active
   // column c, with the row read once for all columns. Each column's sums add up in row order, as in `run()`.
-  template <class F>
-  void run_product(const Csr_matrix& A, const Csr_matrix::Columns& x, int sums, const F& f,
+  template <class Dense, class F>
+  void run_product(const Csr_matrix& A, const Dense& x, int sums, const F& f,
                    const std::vector<char>& active = {}, bool preconditioned = false)
   {
     const Eigen::Index k = x.cols();
@@ -434,10 +482,7 @@ private:
     return total;
   }
 
-  // Work vector q as an n x k matrix (after `resize()`).
-  Eigen::Map<Eigen::MatrixXd> work(std::size_t q) { return {(*work_)[q].data(), n_, k_}; }
-
-  std::shared_ptr<std::array<std::vector<double>, 5> > work_ = std::make_shared<std::array<std::vector<double>, 5> >();
+  std::shared_ptr<Work_vectors> work_ = std::make_shared<Work_vectors>();
   std::vector<double> partial_;
   Eigen::Index n_ = 0, blocks_ = 0, k_ = 0;
   int sums_ = 0;
