@@ -438,6 +438,69 @@ TEST(ValleyLines, ChainsAreSplitAtCornersOnly)
   }
 }
 
+namespace {
+
+// A line of `steps` segments of 0.1 (h) from `a` in direction `d` (unit), as a new chain of `vg`.
+std::vector<std::size_t> add_line(FL::internal::Valley_graph& vg, const FL::internal::Vec3& a, const FL::internal::Vec3& d,
+                                  int steps)
+{
+  std::vector<std::size_t> c;
+  for(int i = 0; i <= steps; ++i) {
+    FL::internal::Valley_graph::Node n{};
+    n.point = a + 0.1 * i * d;
+    vg.nodes.push_back(n);
+    vg.adjacency.emplace_back();
+    c.push_back(vg.nodes.size() - 1);
+    if(i > 0) vg.add_segment(c[c.size() - 2], c.back());
+  }
+  return c;
+}
+
+// The numbers of nodes of the lines after the gap join of two lines of 20 segments: the first along +x
+// to the origin, the second from `start` in direction `d`.
+std::vector<std::size_t> joined_across(const FL::internal::Vec3& start, const FL::internal::Vec3& d)
+{
+  FL::internal::Valley_graph vg;
+  add_line(vg, FL::internal::Vec3(-2, 0, 0), FL::internal::Vec3(1, 0, 0), 20);
+  add_line(vg, start, d, 20);
+  std::vector<std::size_t> sizes;
+  for(const auto& line : FL::internal::join_across_gaps(vg, FL::internal::chain_polylines(vg), 0.1, 10.)) sizes.push_back(line.size());
+  std::sort(sizes.begin(), sizes.end());
+  return sizes;
+}
+
+} // namespace
+
+TEST(ValleyLines, FacingFreeEndsAreJoinedAcrossShortGaps)
+{
+  using FL::internal::Vec3;
+  typedef std::vector<std::size_t> Sizes;
+  const double gap = 10 * 0.1; // at most 10 h, h = 0.1
+  EXPECT_EQ(joined_across(Vec3(0.5, 0, 0), Vec3(1, 0, 0)), (Sizes{42}));                  // in line, 5 h apart
+  EXPECT_EQ(joined_across(Vec3(0.9 * gap, 0.1, 0), Vec3(1, 0, 0)), (Sizes{42}));          // just within reach
+  EXPECT_EQ(joined_across(Vec3(1.1 * gap, 0, 0), Vec3(1, 0, 0)), (Sizes{21, 21}));        // too far
+  EXPECT_EQ(joined_across(Vec3(0.3, 0.3, 0), Vec3(1, 0, 0)), (Sizes{21, 21}));            // beside, not ahead
+  EXPECT_EQ(joined_across(Vec3(0.5, 0, 0), Vec3(0, 1, 0)), (Sizes{21, 21}));              // not facing back
+  EXPECT_EQ(joined_across(Vec3(2.5, 0, 0), Vec3(-1, 0, 0)), (Sizes{42}));                 // facing, either orientation
+  // An arc of 340° whose ends face each other across the gap: one closed line.
+  FL::internal::Valley_graph vg;
+  std::vector<std::size_t> arc;
+  const double r = 1.;
+  for(int i = 0; i <= 60; ++i) {
+    FL::internal::Valley_graph::Node n{};
+    const double t = (10 + 340. * i / 60) * CGAL_PI / 180;
+    n.point = Vec3(r * std::cos(t), r * std::sin(t), 0);
+    vg.nodes.push_back(n);
+    vg.adjacency.emplace_back();
+    arc.push_back(vg.nodes.size() - 1);
+    if(i > 0) vg.add_segment(arc[arc.size() - 2], arc.back());
+  }
+  const auto lines = FL::internal::join_across_gaps(vg, FL::internal::chain_polylines(vg), 0.1, 10.);
+  ASSERT_EQ(lines.size(), 1u);
+  EXPECT_EQ(lines[0].size(), 62u);
+  EXPECT_EQ(lines[0].front(), lines[0].back());
+}
+
 // A grid folded into a 90° crease along x = 0.5 (mesh edges), with vertex noise of 0.25 grid steps (in z)
 // or none, and a canyon z along the crease and along x = 0.2 on a flat half.
 Mesh folded_grid(double noise)

@@ -68,7 +68,8 @@ Valley_options valley_options_from_parameters(const NP& np, double default_contr
  *   `interpolation`; two valley points in a triangle are joined, three meet at its centroid.
  *
  * Free ends are then joined across gaps of at most `gap_bridging` mean edge lengths (a bridge that
- * passes a point of another line goes through it), dangling branches shorter than `spur_length` are
+ * passes a point of another line goes through it; after the filters below, the free ends of two lines that
+ * face each other across at most 4 × `gap_bridging` are joined too), dangling branches shorter than `spur_length` are
  * removed and links shorter than `spur_length` between two junctions are contracted, the segments are chained into polylines split at
  * junctions, and lines of saliency \f$T(C) = \sum_i |v_{i+1}-v_i| / (1 + (z_i + z_{i+1})/2)\f$ below
  * `saliency_threshold` are dropped, and with `contrast_threshold` k > 0 so are lines whose normal jump (the
@@ -121,7 +122,9 @@ Valley_options valley_options_from_parameters(const NP& np, double default_contr
  *   \cgalParamNEnd
  *   \cgalParamNBegin{gap_bridging}
  *     \cgalParamDescription{longest gap bridged between a free end and a valley point ahead of it (within 60° of
- *       the line's direction, through ROI vertices): first free end to free end, then free end to a line; 0 disables}
+ *       the line's direction, through ROI vertices): first free end to free end, then free end to a line; after
+ *       the filters, two free ends at most 4 times this apart that face each other (the gap within 30° of the
+ *       direction in which each line leaves its end, over 4 mean edge lengths) are joined straight; 0 disables both}
  *     \cgalParamType{double \f$\ge 0\f$, in mean edge lengths}
  *     \cgalParamDefault{2.5}
  *   \cgalParamNEnd

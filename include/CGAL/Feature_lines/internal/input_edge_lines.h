@@ -110,7 +110,7 @@ std::vector<std::vector<Vec3> > input_edge_lines(const InputGeometry& input, con
       vg.add_segment(node(e.first.first), node(e.first.second));
   }
   prune_spurs(vg, o.spur_length, samples.h);
-  return filtered_polylines(vg, 0., samples.h, [](const std::vector<std::size_t>&) { return true; }); // no T(C): see above
+  return filtered_polylines(vg, 0., o.gap_bridging, samples.h, [](const std::vector<std::size_t>&) { return true; }); // no T(C): see above
 }
 
 } // namespace internal

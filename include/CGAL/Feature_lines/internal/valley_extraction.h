@@ -9,6 +9,7 @@
 //   valley_graph_repair.h  connection of the dashed lines the literal tests give (the manual's "Tracing")
 //   valley_graph.h         polylines split at junctions, closed loops, saliency T(C)
 //   contrast_filter.h      the normal jump across a line against the noise floor (dihedral_angles.h)
+//   gap_join.h             lines joined across short gaps between facing free ends
 //   corner_split.h         lines split where they turn sharply
 // Their tuned constants are in valley_tuning.h. All lengths are measured in mean edge lengths h, so
 // results do not depend on the units. Only the ROI is visited: on a big mesh it is a few % of the vertices.
@@ -20,6 +21,7 @@
 #include <CGAL/Feature_lines/internal/contrast_filter.h>
 #include <CGAL/Feature_lines/internal/corner_split.h>
 #include <CGAL/Feature_lines/internal/dihedral_angles.h>
+#include <CGAL/Feature_lines/internal/gap_join.h>
 #include <CGAL/Feature_lines/internal/valley_fit.h>
 #include <CGAL/Feature_lines/internal/valley_graph.h>
 #include <CGAL/Feature_lines/internal/valley_graph_repair.h>
@@ -73,10 +75,12 @@ inline void check_valley_options(const Valley_options& o, const char* function)
 }
 
 // The chains of vg with T(C) >= `saliency_threshold` that `keep` accepts, re-chained (a junction left
-// with two lines becomes an inner point) and split at corners; `h`: the mean edge length of T(C).
+// with two lines becomes an inner point), joined across gaps of at most `gap_join_factor` ×
+// `gap_bridging` between facing free ends (none if 0) and split at corners; `h`: the mean edge length
+// of T(C) and of the gaps.
 template <class Keep>
-std::vector<std::vector<Vec3> > filtered_polylines(const Valley_graph& vg, double saliency_threshold, double h,
-                                                   const Keep& keep, std::vector<double>* saliency_out = nullptr)
+std::vector<std::vector<Vec3> > filtered_polylines(const Valley_graph& vg, double saliency_threshold, double gap_bridging,
+                                                   double h, const Keep& keep, std::vector<double>* saliency_out = nullptr)
 {
   Valley_graph kept = vg;
   for(auto& a : kept.adjacency) a.clear();
@@ -84,7 +88,9 @@ std::vector<std::vector<Vec3> > filtered_polylines(const Valley_graph& vg, doubl
     if(saliency(vg, c, h) >= saliency_threshold && keep(c))
       for(std::size_t k = 0; k + 1 < c.size(); ++k) kept.add_segment(c[k], c[k + 1]);
   std::vector<std::vector<Vec3> > lines;
-  for(const auto& chain : chain_polylines(kept))
+  std::vector<std::vector<std::size_t> > chains = chain_polylines(kept);
+  if(gap_bridging > 0) chains = join_across_gaps(kept, chains, h, Valley_tuning::gap_join_factor * gap_bridging);
+  for(const auto& chain : chains)
     for(const auto& c : split_at_corners(kept, chain, h)) {
       std::vector<Vec3> line;
       for(std::size_t n : c) line.push_back(kept.nodes[n].point);
@@ -135,7 +141,7 @@ std::vector<std::vector<Vec3> > extract_valley_polylines(const Basic_surface_geo
 
   const Contrast_filter<Basic_surface_geometry<T> > contrast(
       g, vg, min_contrast_radians(g, o.contrast_threshold, o.noise_floor_radians), h_fit);
-  return filtered_polylines(vg, o.saliency_threshold, h, contrast, saliency_out);
+  return filtered_polylines(vg, o.saliency_threshold, o.gap_bridging, h, contrast, saliency_out);
 }
 
 } // namespace internal

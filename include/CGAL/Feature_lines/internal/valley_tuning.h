@@ -53,6 +53,13 @@ struct Valley_tuning
   static constexpr double corner_chord_edges = 4.;
   static constexpr double corner_wide_chord_edges = 8.;
 
+  // ---- gap join, gap_join.h
+  // Lines whose free ends are at most this many times `gap_bridging` apart and face each other, each
+  // within the cone below of the direction in which it leaves its end (its chord of
+  // `corner_chord_edges`), are joined (10 mean edge lengths with the default gap_bridging of 2.5).
+  static constexpr double gap_join_factor = 4.;
+  static constexpr double gap_join_cone_degrees = 30.;
+
   // ---- contrast filter, contrast_filter.h
   // Radius of the discs on either side of a line whose mean normals are compared.
   static constexpr double contrast_radius_edges = 4.;
