@@ -387,8 +387,9 @@ private:
     return a;
   }
 
-  // Up to 5 work vectors of each precision, shared by the solvers of one `Canyon_function`; a run
-  // uses those of one precision only.
+  // Up to 5 work vectors of each precision, shared by the solvers of one `Canyon_function`. A solve
+  // uses those of one precision; the others stay empty unless a solver sharing them has a tolerance
+  // on the other side of `single_precision_work_tolerance`.
   struct Work_vectors
   {
     std::array<std::vector<float>, 5> single;
