@@ -501,6 +501,38 @@ TEST(ValleyLines, FacingFreeEndsAreJoinedAcrossShortGaps)
   EXPECT_EQ(lines[0].front(), lines[0].back());
 }
 
+TEST(ValleyLines, CellPairSearchFindsEveryNearPair)
+{
+  using FL::internal::Vec3;
+  // Points on a lattice of step 0.25 (many exactly on cell boundaries) and random ones, with repeats.
+  std::vector<Vec3> points;
+  for(int i = 0; i < 6; ++i)
+    for(int j = 0; j < 6; ++j) points.emplace_back(0.25 * i, 0.25 * j, i == j ? 0.25 : 0.);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1., 2.);
+  for(int i = 0; i < 150; ++i) points.emplace_back(u(rng), u(rng), 0.1 * u(rng));
+  points.push_back(points[3]);
+  std::vector<std::size_t> items;
+  for(std::size_t i = 0; i < points.size(); ++i) items.push_back(i);
+  for(double radius : {0.25, 0.4, 3.}) {
+    std::set<std::pair<std::size_t, std::size_t> > found, expected;
+    FL::internal::for_pairs_within(items, [&](std::size_t i) -> const Vec3& { return points[i]; }, radius,
+                                   [&](std::size_t a, std::size_t b) {
+      EXPECT_LT(a, b);
+      EXPECT_TRUE(found.emplace(a, b).second) << "pair reported twice";
+      EXPECT_LE((points[a] - points[b]).norm(), 2 * std::sqrt(3.) * radius + 1e-12);
+    });
+    for(std::size_t a = 0; a < points.size(); ++a)
+      for(std::size_t b = a + 1; b < points.size(); ++b)
+        if((points[a] - points[b]).norm() <= radius) expected.emplace(a, b);
+    for(const auto& p : expected) EXPECT_TRUE(found.count(p)) << p.first << " " << p.second << " at radius " << radius;
+  }
+  std::size_t calls = 0;
+  FL::internal::for_pairs_within(items, [&](std::size_t i) -> const Vec3& { return points[i]; }, 0.,
+                                 [&](std::size_t, std::size_t) { ++calls; });
+  EXPECT_EQ(calls, 0u); // no reach, no pair
+}
+
 // A grid folded into a 90° crease along x = 0.5 (mesh edges), with vertex noise of 0.25 grid steps (in z)
 // or none, and a canyon z along the crease and along x = 0.2 on a flat half.
 Mesh folded_grid(double noise)

@@ -15,14 +15,50 @@
 #include <CGAL/number_type_config.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <tuple>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
 namespace Feature_lines {
 namespace internal {
+
+// Calls `f(a, b)` with a < b for every pair of `items` whose points (`point(item)`) may lie at most
+// `radius` apart, and for no pair farther apart than 2√3 `radius`: the items are sorted into cubic cells
+// of side `radius`, and each is paired with those of its own and the 26 neighbouring cells, so that the
+// cost follows the number of near pairs, not the square of the number of items.
+template <class Point_of, class Pair_function>
+void for_pairs_within(const std::vector<std::size_t>& items, const Point_of& point, double radius, const Pair_function& f)
+{
+  if(items.empty() || !(radius > 0)) return;
+  Vec3 low = point(items.front());
+  for(std::size_t i : items) low = low.cwiseMin(point(i));
+  using Cell = std::array<long long, 3>;
+  // Far beyond any cell of a real input; keeps the index in range for any coordinates.
+  const double max_cell = 1e15;
+  auto cell_of = [&](std::size_t i) {
+    const Vec3 c = (point(i) - low) / radius;
+    Cell k;
+    for(int d = 0; d < 3; ++d) k[std::size_t(d)] = (long long)((std::min)(max_cell, std::floor(c[d])));
+    return k;
+  };
+  std::vector<std::pair<Cell, std::size_t> > sorted;
+  sorted.reserve(items.size());
+  for(std::size_t i : items) sorted.emplace_back(cell_of(i), i);
+  std::sort(sorted.begin(), sorted.end());
+  for(const auto& [cell, a] : sorted)
+    for(long long dx = -1; dx <= 1; ++dx)
+      for(long long dy = -1; dy <= 1; ++dy)
+        for(long long dz = -1; dz <= 1; ++dz) {
+          const Cell next{cell[0] + dx, cell[1] + dy, cell[2] + dz};
+          auto it = std::lower_bound(sorted.begin(), sorted.end(), std::make_pair(next, std::size_t(0)));
+          for(; it != sorted.end() && it->first == next; ++it)
+            if(a < it->second) f(a, it->second);
+        }
+}
 
 // `chains` (node sequences of `vg`, as from `chain_polylines()`) with the chains joined whose free ends
 // (nodes of degree 1) are at most `max_gap_edges` mean edge lengths `h` apart and face each other: the gap
@@ -61,16 +97,15 @@ inline std::vector<std::vector<std::size_t> > join_across_gaps(const Valley_grap
     }
   const double max_gap = max_gap_edges * h;
   const double min_cosine = std::cos(Valley_tuning::gap_join_cone_degrees * CGAL_PI / 180.);
-  std::vector<std::tuple<double, std::size_t, std::size_t> > pairs; // (gap, end, end)
-  for(std::size_t a = 0; a < free_ends.size(); ++a)
-    for(std::size_t b = a + 1; b < free_ends.size(); ++b) {
-      const std::size_t ea = free_ends[a], eb = free_ends[b];
-      const Vec3 gap = vg.nodes[node_at(eb)].point - vg.nodes[node_at(ea)].point;
-      const double length = gap.norm();
-      if(!(length > 0) || length > max_gap) continue;
-      if(out[ea].dot(gap) >= min_cosine * length && out[eb].dot(-gap) >= min_cosine * length)
-        pairs.emplace_back(length, ea, eb);
-    }
+  std::vector<std::tuple<double, std::size_t, std::size_t> > pairs; // (gap, end, end), the first end the lower
+  for_pairs_within(free_ends, [&](std::size_t e) -> const Vec3& { return vg.nodes[node_at(e)].point; }, max_gap,
+                   [&](std::size_t ea, std::size_t eb) {
+    const Vec3 gap = vg.nodes[node_at(eb)].point - vg.nodes[node_at(ea)].point;
+    const double length = gap.norm();
+    if(!(length > 0) || length > max_gap) return;
+    if(out[ea].dot(gap) >= min_cosine * length && out[eb].dot(-gap) >= min_cosine * length)
+      pairs.emplace_back(length, ea, eb);
+  });
   std::sort(pairs.begin(), pairs.end());
   std::vector<std::size_t> partner(ends, none);
   for(const auto& p : pairs) {
