@@ -579,6 +579,67 @@ TEST(ValleyLines, ContrastFilterDropsFlatLinesOnNoisyMeshesOnly)
   EXPECT_GT(points_near_x(valley_lines(clean, d, on), 0.2, tol), 20u);
 }
 
+TEST(ValleyLines, ContrastIsThePercentileOfTheJumpsAlongTheLine)
+{
+  using FL::internal::Vec3;
+  const Mesh noisy = folded_grid(0.25);
+  const FL::internal::Discrete_geometry<Mesh> g(noisy, get(CGAL::vertex_point, noisy));
+  // A chain up the crease column (jumps near 90°) for y < 0.6, then up a flat column near x = 0.2 (noise).
+  std::vector<std::pair<double, std::size_t> > crease, flat;
+  for(std::size_t i = 0; i < g.number_of_vertices(); ++i) {
+    const Vec3 p = g.input_points[i];
+    if(std::abs(p.x() - 0.5) < 1e-9 && p.y() < 0.6) crease.emplace_back(p.y(), i);
+    else if(std::abs(p.x() - 0.2) < 0.4 / 40 && p.y() >= 0.6) flat.emplace_back(p.y(), i);
+  }
+  std::sort(crease.begin(), crease.end());
+  std::sort(flat.begin(), flat.end());
+  crease.insert(crease.end(), flat.begin(), flat.end());
+  ASSERT_GT(crease.size(), 30u);
+  FL::internal::Valley_graph vg;
+  std::vector<std::size_t> c;
+  for(const auto& yi : crease) {
+    FL::internal::Valley_graph::Node n{};
+    n.point = g.input_points[yi.second];
+    n.support = {yi.second, 0, 0};
+    n.support_size = 1;
+    vg.nodes.push_back(n);
+    c.push_back(vg.nodes.size() - 1);
+  }
+  FL::internal::Disc_walk w;
+  w.stamp.assign(g.number_of_vertices(), 0);
+  w.normal = g.vertex_normals();
+  const double r = FL::internal::Valley_tuning::contrast_radius_edges * g.mean_edge_length * g.scale;
+  // Every jump along a chain, measured as the filter does, and their 75th percentile.
+  auto percentile_of = [&](const std::vector<std::size_t>& chain) {
+    std::vector<double> jumps;
+    for(std::size_t k = 0; k < chain.size(); ++k) {
+      const std::size_t i = vg.nodes[chain[k]].support[0];
+      const Vec3 tangent = vg.nodes[chain[(std::min)(k + 1, chain.size() - 1)]].point - vg.nodes[chain[k > 0 ? k - 1 : 0]].point;
+      jumps.push_back(FL::internal::normal_jump_radians(g, i, w.normal[i].cross(tangent).normalized(), r, w));
+    }
+    std::sort(jumps.begin(), jumps.end());
+    return std::make_pair(jumps[(std::min)(jumps.size() - 1, jumps.size() * 75 / 100)], jumps);
+  };
+  const auto whole = percentile_of(c).second;
+  EXPECT_GT(whole.back(), 1.);  // the crease
+  EXPECT_LT(whole.front(), .5); // the noise
+  // Pieces of the chain, either way along: the decision at the percentile (equal: reached), just above and
+  // below it, and beyond every jump. The order in which the jumps come decides where the count stops.
+  std::size_t pieces = 0;
+  for(std::size_t begin = 0; begin + 6 <= c.size(); begin += 2)
+    for(std::size_t end = begin + 6; end <= c.size(); end += 3)
+      for(int way = 0; way < 2; ++way) {
+        std::vector<std::size_t> piece(c.begin() + std::ptrdiff_t(begin), c.begin() + std::ptrdiff_t(end));
+        if(way == 1) std::reverse(piece.begin(), piece.end());
+        const double p = percentile_of(piece).first;
+        for(double t : {0., p, std::nextafter(p, 0.), std::nextafter(p, 10.), 10.})
+          EXPECT_EQ(FL::internal::reaches_contrast(g, vg, piece, r, t, w), p >= t) << "threshold " << t << ", piece " << begin << "-" << end;
+        ++pieces;
+      }
+  EXPECT_GT(pieces, 100u);
+  EXPECT_TRUE(FL::internal::reaches_contrast(g, vg, {}, r, 10., w)); // nothing measured: kept
+}
+
 namespace {
 
 struct Constant_canyon_case

@@ -18,7 +18,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
-#include <limits>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -54,24 +54,34 @@ double normal_jump_radians(const Geometry& g, std::size_t i, const Vec3& across,
   return std::acos((std::max)(-1., (std::min)(1., side[0].normalized().dot(side[1].normalized()))));
 }
 
-// Contrast of chain c in radians: the `contrast_percentile` of the normal jump across it at its vertex
-// nodes (a high quantile: the jump dips at the corners and ends of a true crease); infinite if none is measured.
+// Whether chain c has a contrast of at least `min_radians`: the `contrast_percentile` of the normal jump
+// across it at its vertex nodes (a high quantile: the jump dips at the corners and ends of a true crease)
+// reaches it; true if no jump is measured. The jumps are measured in order along c until enough lie on
+// one side of `min_radians` to decide, so the answer is that of the percentile of all of them.
 template <class Geometry>
-double line_contrast_radians(const Geometry& g, const Valley_graph& vg, const std::vector<std::size_t>& c, double r, Disc_walk& w)
+bool reaches_contrast(const Geometry& g, const Valley_graph& vg, const std::vector<std::size_t>& c, double r,
+                      double min_radians, Disc_walk& w)
 {
-  std::vector<double> jumps;
+  std::vector<std::pair<std::size_t, Vec3> > measured; // (vertex, unit direction across c)
   for(std::size_t k = 0; k < c.size(); ++k) {
     const Valley_graph::Node& a = vg.nodes[c[k]];
     if(a.support_size != 1) continue;
     const std::size_t i = a.support[0];
     const Vec3 tangent = vg.nodes[c[(std::min)(k + 1, c.size() - 1)]].point - vg.nodes[c[k > 0 ? k - 1 : 0]].point;
     const Vec3 across = w.normal[i].cross(tangent);
-    if(across.squaredNorm() > 0.) jumps.push_back(normal_jump_radians(g, i, across.normalized(), r, w));
+    if(across.squaredNorm() > 0.) measured.emplace_back(i, across.normalized());
   }
-  if(jumps.empty()) return std::numeric_limits<double>::infinity();
-  const std::size_t q = (std::min)(jumps.size() - 1, jumps.size() * std::size_t(Valley_tuning::contrast_percentile) / 100);
-  std::nth_element(jumps.begin(), jumps.begin() + std::ptrdiff_t(q), jumps.end());
-  return jumps[q];
+  const std::size_t n = measured.size();
+  if(n == 0) return true;
+  // The percentile is the q-th smallest jump (from 0): it reaches the minimum iff at most q jumps are below.
+  const std::size_t q = (std::min)(n - 1, n * std::size_t(Valley_tuning::contrast_percentile) / 100);
+  std::size_t below = 0, reaching = 0;
+  for(const auto& [i, across] : measured) {
+    if(normal_jump_radians(g, i, across, r, w) < min_radians) {
+      if(++below > q) return false;
+    } else if(++reaching >= n - q) return true;
+  }
+  return true; // not reached: the last jump decides
 }
 
 // The least normal jump a line needs to be kept, in radians: k = `contrast_threshold` times the noise
@@ -108,7 +118,7 @@ struct Contrast_filter
   }
   bool operator()(const std::vector<std::size_t>& c) const
   {
-    return min_radians <= 0 || line_contrast_radians(g, vg, c, radius, walk) >= min_radians;
+    return min_radians <= 0 || reaches_contrast(g, vg, c, radius, min_radians, walk);
   }
 };
 
