@@ -479,7 +479,11 @@ TEST(ValleyLines, FacingFreeEndsAreJoinedAcrossShortGaps)
   EXPECT_EQ(joined_across(Vec3(0.5, 0, 0), Vec3(1, 0, 0)), (Sizes{42}));                  // in line, 5 h apart
   EXPECT_EQ(joined_across(Vec3(0.9 * gap, 0.1, 0), Vec3(1, 0, 0)), (Sizes{42}));          // just within reach
   EXPECT_EQ(joined_across(Vec3(1.1 * gap, 0, 0), Vec3(1, 0, 0)), (Sizes{21, 21}));        // too far
-  EXPECT_EQ(joined_across(Vec3(0.3, 0.3, 0), Vec3(1, 0, 0)), (Sizes{21, 21}));            // beside, not ahead
+  // Beside the line's direction, just within and just beyond the cone (both ends see the gap at that angle).
+  const double cone = FL::internal::Valley_tuning::gap_join_cone_degrees * CGAL_PI / 180, off = 5 * CGAL_PI / 180;
+  EXPECT_EQ(joined_across(0.5 * Vec3(std::cos(cone - off), std::sin(cone - off), 0), Vec3(1, 0, 0)), (Sizes{42}));
+  EXPECT_EQ(joined_across(0.5 * Vec3(std::cos(cone + off), std::sin(cone + off), 0), Vec3(1, 0, 0)), (Sizes{21, 21}));
+  EXPECT_EQ(joined_across(Vec3(0.3, 0.6, 0), Vec3(1, 0, 0)), (Sizes{21, 21}));            // beside, not ahead
   EXPECT_EQ(joined_across(Vec3(0.5, 0, 0), Vec3(0, 1, 0)), (Sizes{21, 21}));              // not facing back
   EXPECT_EQ(joined_across(Vec3(2.5, 0, 0), Vec3(-1, 0, 0)), (Sizes{42}));                 // facing, either orientation
   // An arc of 340° whose ends face each other across the gap: one closed line.

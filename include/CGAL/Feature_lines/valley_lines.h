@@ -123,7 +123,7 @@ Valley_options valley_options_from_parameters(const NP& np, double default_contr
  *   \cgalParamNBegin{gap_bridging}
  *     \cgalParamDescription{longest gap bridged between a free end and a valley point ahead of it (within 60° of
  *       the line's direction, through ROI vertices): first free end to free end, then free end to a line; after
- *       the filters, two free ends at most 4 times this apart that face each other (the gap within 30° of the
+ *       the filters, two free ends at most 4 times this apart that face each other (the gap within 45° of the
  *       direction in which each line leaves its end, over 4 mean edge lengths) are joined straight; 0 disables both}
  *     \cgalParamType{double \f$\ge 0\f$, in mean edge lengths}
  *     \cgalParamDefault{2.5}

@@ -58,7 +58,7 @@ struct Valley_tuning
   // within the cone below of the direction in which it leaves its end (its chord of
   // `corner_chord_edges`), are joined (10 mean edge lengths with the default gap_bridging of 2.5).
   static constexpr double gap_join_factor = 4.;
-  static constexpr double gap_join_cone_degrees = 30.;
+  static constexpr double gap_join_cone_degrees = 45.;
 
   // ---- contrast filter, contrast_filter.h
   // Radius of the discs on either side of a line whose mean normals are compared.
