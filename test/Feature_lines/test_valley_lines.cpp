@@ -613,7 +613,8 @@ TEST(ValleyLines, ContrastIsThePercentileOfTheJumpsAlongTheLine)
   w.stamp.assign(g.number_of_vertices(), 0);
   w.normal = g.vertex_normals();
   const double r = FL::internal::Valley_tuning::contrast_radius_edges * g.mean_edge_length * g.scale;
-  // Every jump along a chain, measured as the filter does, and their 75th percentile.
+  // Every jump along a chain, measured as the filter does, and their `contrast_percentile`.
+  const std::size_t percent = std::size_t(FL::internal::Valley_tuning::contrast_percentile);
   auto percentile_of = [&](const std::vector<std::size_t>& chain) {
     std::vector<double> jumps;
     for(std::size_t k = 0; k < chain.size(); ++k) {
@@ -622,7 +623,7 @@ TEST(ValleyLines, ContrastIsThePercentileOfTheJumpsAlongTheLine)
       jumps.push_back(FL::internal::normal_jump_radians(g, i, w.normal[i].cross(tangent).normalized(), r, w));
     }
     std::sort(jumps.begin(), jumps.end());
-    return std::make_pair(jumps[(std::min)(jumps.size() - 1, jumps.size() * 75 / 100)], jumps);
+    return std::make_pair(jumps[(std::min)(jumps.size() - 1, jumps.size() * percent / 100)], jumps);
   };
   const auto whole = percentile_of(c).second;
   EXPECT_GT(whole.back(), 1.);  // the crease
