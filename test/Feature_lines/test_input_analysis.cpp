@@ -339,6 +339,12 @@ TEST(InputAnalysis, MildNoiseOnAUniformMeshNearTheTargetIsNotRefined)
   ASSERT_GE(b.statistics.noise_floor_radians, gate) << b;
   EXPECT_EQ(b.statistics.refinement_levels, 1) << b;
   EXPECT_EQ(b.regime, I::Regime::REFINED) << b;
+  // ... with the heavy-noise β, which two subdivisions do not get.
+  ASSERT_GE(b.statistics.noise_floor_radians, th.heavy_noise_floor_degrees * CGAL_PI / 180.) << b;
+  EXPECT_EQ(b.beta_factor, th.heavy_noise_refined_beta_factor);
+  const I::Input_analysis twice = analyze(heavy, request_for(heavy, 3.5));
+  ASSERT_EQ(twice.statistics.refinement_levels, 2) << twice;
+  EXPECT_EQ(twice.beta_factor, th.refined_beta_factor);
   // So does a graded mesh (a level-3 and a level-5 sphere side by side: the mean edge 1.2 times the median).
   test_meshes::Soup two = test_meshes::icosphere(3), fine = test_meshes::icosphere(5);
   const std::size_t offset = two.points.size();

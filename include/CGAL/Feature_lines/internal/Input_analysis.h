@@ -64,6 +64,12 @@ struct Regime_thresholds
   // On a refined mesh β is multiplied and u0 scaled, so that z reacts to the same jumps per input edge.
   double refined_beta_factor = 4.;
   double refined_measure_factor = 0.5;
+  // Refined input under heavy noise (a noise floor of at least `heavy_noise_floor_degrees`) that is
+  // subdivided once has β multiplied by `heavy_noise_refined_beta_factor` instead: z then opens its
+  // canyons along creases of 15–40° that the noise of the normals hides. With two or more subdivisions the
+  // noise spans several refined edges, and a stronger β turns it into canyons as well.
+  double heavy_noise_floor_degrees = 35.;
+  double heavy_noise_refined_beta_factor = 5.;
   // Refined input under mild noise (a noise floor below `coarser_refinement_noise_floor_degrees`) has the
   // ROI threshold ϵ multiplied by this: the factors above make the valleys of z shallower, and mild noise
   // makes few valleys of that depth.
@@ -290,6 +296,8 @@ Input_analysis analyze_input(const Mesh_statistics<Geometry>& statistics, const 
       s.refinement_levels = nearer_refinement_levels(g, request.refinement, s.refinement_levels);
     else
       a.roi_factor = th.refined_mild_noise_roi_factor;
+    if(s.noise_floor_radians >= th.heavy_noise_floor_degrees * degree && s.refinement_levels == 1)
+      a.beta_factor = th.heavy_noise_refined_beta_factor;
     if(s.noise_floor_radians >= th.flipped_noise_floor_degrees * degree &&
        g.mean_edge_length >= th.coarse_mean_edge_fraction * g.bbox_diagonal) {
       s.crease_angle_degrees = angle_degrees;
