@@ -414,6 +414,15 @@ TEST(ValleyLines, ChainsAreSplitAtCornersOnly)
     EXPECT_EQ(pieces[0].back(), pieces[1].front());
     EXPECT_NEAR((vg.nodes[pieces[0].back()].point - Vec3(2, 0, 0)).norm(), 0., 1e-12);
   }
+  { // an L whose arm is shorter than the wide chord: a tail, one piece; longer than it: two
+    const double tail = 0.5 * (FL::internal::Valley_tuning::corner_chord_edges +
+                               FL::internal::Valley_tuning::corner_wide_chord_edges) * h;
+    const double arm = FL::internal::Valley_tuning::corner_wide_chord_edges * h + 0.2;
+    auto [vg, c] = chain_through({Vec3(0, 0, 0), Vec3(2, 0, 0), Vec3(2, tail, 0)});
+    EXPECT_EQ(FL::internal::split_at_corners(vg, c, h).size(), 1u);
+    auto [vg2, c2] = chain_through({Vec3(0, 0, 0), Vec3(2, 0, 0), Vec3(2, arm, 0)});
+    EXPECT_EQ(FL::internal::split_at_corners(vg2, c2, h).size(), 2u);
+  }
   { // a square loop: its four sides
     auto [vg, c] = chain_through({Vec3(0, 0, 0), Vec3(2, 0, 0), Vec3(2, 2, 0), Vec3(0, 2, 0), Vec3(0, 0, 0)});
     const auto pieces = FL::internal::split_at_corners(vg, c, h);
