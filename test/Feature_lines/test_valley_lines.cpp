@@ -495,6 +495,12 @@ TEST(ValleyLines, FacingFreeEndsAreJoinedAcrossShortGaps)
   EXPECT_EQ(joined_across(Vec3(0.3, 0.6, 0), Vec3(1, 0, 0)), (Sizes{21, 21}));            // beside, not ahead
   EXPECT_EQ(joined_across(Vec3(0.5, 0, 0), Vec3(0, 1, 0)), (Sizes{21, 21}));              // not facing back
   EXPECT_EQ(joined_across(Vec3(2.5, 0, 0), Vec3(-1, 0, 0)), (Sizes{42}));                 // facing, either orientation
+  // Across a near gap the two directions decide, not the gap's: steeply beside, within and beyond the
+  // near reach (0.25 and 0.97 of the gap vector along x and y); side by side in the same direction: apart.
+  const double near = FL::internal::Valley_tuning::gap_join_near_edges * 0.1;
+  EXPECT_EQ(joined_across(0.8 * near * Vec3(0.25, 0.97, 0), Vec3(1, 0, 0)), (Sizes{42}));
+  EXPECT_EQ(joined_across(1.2 * near * Vec3(0.25, 0.97, 0), Vec3(1, 0, 0)), (Sizes{21, 21}));
+  EXPECT_EQ(joined_across(Vec3(-0.5, 0.5 * near, 0), Vec3(-1, 0, 0)), (Sizes{21, 21}));
   // An arc of 340° whose ends face each other across the gap: one closed line.
   FL::internal::Valley_graph vg;
   std::vector<std::size_t> arc;

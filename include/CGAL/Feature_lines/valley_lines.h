@@ -124,7 +124,8 @@ Valley_options valley_options_from_parameters(const NP& np, double default_contr
  *     \cgalParamDescription{longest gap bridged between a free end and a valley point ahead of it (within 60° of
  *       the line's direction, through ROI vertices): first free end to free end, then free end to a line; after
  *       the filters, two free ends at most 4 times this apart that face each other (the gap within 45° of the
- *       direction in which each line leaves its end, over 4 mean edge lengths) are joined straight; 0 disables both}
+ *       direction in which each line leaves its end, over 4 mean edge lengths; within 3 mean edge lengths, the two
+ *       directions within 45° of opposite) are joined straight; 0 disables both}
  *     \cgalParamType{double \f$\ge 0\f$, in mean edge lengths}
  *     \cgalParamDefault{2.5}
  *   \cgalParamNEnd

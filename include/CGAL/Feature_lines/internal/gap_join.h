@@ -63,7 +63,8 @@ void for_pairs_within(const std::vector<std::size_t>& items, const Point_of& poi
 // `chains` (node sequences of `vg`, as from `chain_polylines()`) with the chains joined whose free ends
 // (nodes of degree 1) are at most `max_gap_edges` mean edge lengths `h` apart and face each other: the gap
 // lies within `gap_join_cone_degrees` of the direction in which each line leaves its end (the chord from
-// the point `corner_chord_edges` back along it). The nearest pairs are joined first; a joined line goes
+// the point `corner_chord_edges` back along it), or, across at most `gap_join_near_edges`, the two
+// directions are within that cone of opposite. The nearest pairs are joined first; a joined line goes
 // straight across the gap (consecutive nodes that are not a segment of `vg`).
 inline std::vector<std::vector<std::size_t> > join_across_gaps(const Valley_graph& vg,
                                                                const std::vector<std::vector<std::size_t> >& chains,
@@ -103,8 +104,9 @@ inline std::vector<std::vector<std::size_t> > join_across_gaps(const Valley_grap
     const Vec3 gap = vg.nodes[node_at(eb)].point - vg.nodes[node_at(ea)].point;
     const double length = gap.norm();
     if(!(length > 0) || length > max_gap) return;
-    if(out[ea].dot(gap) >= min_cosine * length && out[eb].dot(-gap) >= min_cosine * length)
-      pairs.emplace_back(length, ea, eb);
+    const bool facing = out[ea].dot(gap) >= min_cosine * length && out[eb].dot(-gap) >= min_cosine * length;
+    const bool near_and_opposite = length <= Valley_tuning::gap_join_near_edges * h && -out[ea].dot(out[eb]) >= min_cosine;
+    if(facing || near_and_opposite) pairs.emplace_back(length, ea, eb);
   });
   std::sort(pairs.begin(), pairs.end());
   std::vector<std::size_t> partner(ends, none);

@@ -59,6 +59,9 @@ struct Valley_tuning
   // `corner_chord_edges`), are joined (10 mean edge lengths with the default gap_bridging of 2.5).
   static constexpr double gap_join_factor = 4.;
   static constexpr double gap_join_cone_degrees = 45.;
+  // Across gaps up to this many mean edge lengths the ends need only point at each other (their two
+  // directions within the cone above): there the noise of the ends' positions sets the gap's direction.
+  static constexpr double gap_join_near_edges = 3.;
 
   // ---- contrast filter, contrast_filter.h
   // Radius of the discs on either side of a line whose mean normals are compared.
