@@ -64,16 +64,16 @@ struct Regime_thresholds
   // On a refined mesh β is multiplied and u0 scaled, so that z reacts to the same jumps per input edge.
   double refined_beta_factor = 4.;
   double refined_measure_factor = 0.5;
+  // Refined input under mild noise (a noise floor below `coarser_refinement_noise_floor_degrees`) has the
+  // ROI threshold ϵ multiplied by this: the two factors above make the valleys of z shallower, and mild
+  // noise makes few valleys of that depth.
+  double refined_mild_noise_roi_factor = 4. / 3.; // ϵ .15 → .2 with the default
   // Refined input under heavy noise (a noise floor of at least `heavy_noise_floor_degrees`) that is
   // subdivided once has β multiplied by `heavy_noise_refined_beta_factor` instead: z then opens its
   // canyons along creases of 15–40° that the noise of the normals hides. With two or more subdivisions the
   // noise spans several refined edges, and a stronger β turns it into canyons as well.
   double heavy_noise_floor_degrees = 35.;
   double heavy_noise_refined_beta_factor = 5.;
-  // Refined input under mild noise (a noise floor below `coarser_refinement_noise_floor_degrees`) has the
-  // ROI threshold ϵ multiplied by this: the factors above make the valleys of z shallower, and mild noise
-  // makes few valleys of that depth.
-  double refined_mild_noise_roi_factor = 4. / 3.; // ϵ .15 → .2 with the default
 
   // Clean input (`looks_clean`): a median dihedral angle below `clean_noise_floor_degrees`, or at least
   // `clean_flat_share` of the interior edges below `flat_edge_degrees`, or less than

@@ -28,8 +28,9 @@ namespace internal {
 // between the chords to the points `corner_chord_edges` and `corner_wide_chord_edges` mean edge
 // lengths (`h`) before and after it (above the limit at both), so that the zigzag of a line along
 // mesh edges or through noise does not count; of consecutive nodes above the limit the sharpest is taken.
-// A node nearer than `corner_wide_chord_edges` to an open end is no corner: under noise lines end in
-// short tails that veer off the crease, and a tail of a few edges is no crease of its own.
+// A node nearer than `corner_wide_chord_edges` to an open end is no corner (nor is any on a loop shorter
+// than that), as the wide turn cannot be measured there: under noise lines end in short tails that veer
+// off the crease, and a tail of a few edges is no crease of its own.
 inline std::vector<std::vector<std::size_t> > split_at_corners(const Valley_graph& vg, const std::vector<std::size_t>& c,
                                                                double h)
 {
@@ -64,7 +65,7 @@ inline std::vector<std::vector<std::size_t> > split_at_corners(const Valley_grap
   std::vector<double> turn(n, 2.);
   for(std::size_t k = closed ? 0 : 1; k + (closed ? 0 : 1) < n; ++k)
     if((turn[k] = turn_at(k, Valley_tuning::corner_chord_edges * h)) < cos_limit) {
-      const double wide = turn_at(k, Valley_tuning::corner_wide_chord_edges * h); // 2 near an open end
+      const double wide = turn_at(k, Valley_tuning::corner_wide_chord_edges * h); // 2 if not measured
       if(wide >= cos_limit) turn[k] = 2.;
     }
   auto sharp = [&](std::size_t k) { return turn[k] < cos_limit; };
