@@ -520,6 +520,79 @@ TEST(ValleyLines, FacingFreeEndsAreJoinedAcrossShortGaps)
   EXPECT_EQ(lines[0].front(), lines[0].back());
 }
 
+namespace {
+
+// The numbers of nodes of the lines filtered_polylines() gives (no T(C), no gap join, h = 0.1) for a line
+// of 40 segments along +x and one more path of `points`, starting at node `from` of the line if not none.
+std::vector<std::size_t> filtered_with_path(std::size_t from, const std::vector<FL::internal::Vec3>& points)
+{
+  FL::internal::Valley_graph vg;
+  const std::vector<std::size_t> line = add_line(vg, FL::internal::Vec3(0, 0, 0), FL::internal::Vec3(1, 0, 0), 40);
+  std::size_t last = from < line.size() ? line[from] : vg.nodes.size();
+  for(const auto& p : points) {
+    FL::internal::Valley_graph::Node n{};
+    n.point = p;
+    vg.nodes.push_back(n);
+    vg.adjacency.emplace_back();
+    if(last < vg.nodes.size() - 1) vg.add_segment(last, vg.nodes.size() - 1);
+    last = vg.nodes.size() - 1;
+  }
+  std::vector<std::size_t> sizes;
+  for(const auto& l : FL::internal::filtered_polylines(vg, 0., 0., 0.1, [](const std::vector<std::size_t>&) { return true; }, true))
+    sizes.push_back(l.size());
+  std::sort(sizes.begin(), sizes.end());
+  return sizes;
+}
+
+// Points (x0 + 0.1 k, y, 0) for k = 0 .. steps.
+std::vector<FL::internal::Vec3> row(double x0, double y, int steps)
+{
+  std::vector<FL::internal::Vec3> points;
+  for(int k = 0; k <= steps; ++k) points.emplace_back(x0 + 0.1 * k, y, 0.);
+  return points;
+}
+
+} // namespace
+
+TEST(ValleyLines, ShortLinesBesideOthersAreDropped)
+{
+  using FL::internal::Vec3;
+  typedef std::vector<std::size_t> Sizes;
+  const std::size_t none = 1000;
+  const double offset = FL::internal::Valley_tuning::redundant_offset_edges * 0.1;
+  const int short_steps = int(FL::internal::Valley_tuning::redundant_max_length_edges) / 2;
+  // A short branch from node 10 (x = 1) that runs beside the line within the offset: dropped, the line is whole.
+  EXPECT_EQ(filtered_with_path(10, row(1.3, 0.5 * offset, short_steps)), (Sizes{41}));
+  // Beyond the offset, longer than the maximum, or across the line (a T): kept, and the line cut at node 10.
+  EXPECT_EQ(filtered_with_path(10, row(1.3, 1.5 * offset, short_steps)), (Sizes{11, 12, 31}));
+  EXPECT_EQ(filtered_with_path(10, row(1.3, 0.5 * offset, 3 * short_steps)), (Sizes{11, 31, 32}));
+  std::vector<Vec3> across;
+  for(int k = 1; k <= short_steps; ++k) across.emplace_back(1., 0.1 * k, 0.);
+  EXPECT_EQ(filtered_with_path(10, across), (Sizes{11, 11, 31}));
+  // A short piece of its own beside the line: dropped within the offset, kept beyond it.
+  EXPECT_EQ(filtered_with_path(none, row(2., 0.5 * offset, short_steps)), (Sizes{41}));
+  EXPECT_EQ(filtered_with_path(none, row(2., 1.5 * offset, short_steps)), (Sizes{short_steps + 1u, 41}));
+  // A small loop on the line (a second path from node 20 to node 24): one of its two sides is dropped.
+  const std::vector<Vec3> loop = row(2.1, 0.5 * offset, 2);
+  {
+    FL::internal::Valley_graph vg;
+    const std::vector<std::size_t> line = add_line(vg, Vec3(0, 0, 0), Vec3(1, 0, 0), 40);
+    std::size_t last = line[20];
+    for(const Vec3& p : loop) {
+      FL::internal::Valley_graph::Node n{};
+      n.point = p;
+      vg.nodes.push_back(n);
+      vg.adjacency.emplace_back();
+      vg.add_segment(last, vg.nodes.size() - 1);
+      last = vg.nodes.size() - 1;
+    }
+    vg.add_segment(last, line[24]);
+    const auto lines = FL::internal::filtered_polylines(vg, 0., 0., 0.1, [](const std::vector<std::size_t>&) { return true; }, true);
+    ASSERT_EQ(lines.size(), 1u);
+    EXPECT_EQ(lines[0].size(), 41u);
+  }
+}
+
 TEST(ValleyLines, CellPairSearchFindsEveryNearPair)
 {
   using FL::internal::Vec3;

@@ -75,7 +75,10 @@ Valley_options valley_options_from_parameters(const NP& np, double default_contr
  * `saliency_threshold` are dropped, and with `contrast_threshold` k > 0 so are lines whose normal jump (the
  * 75th percentile along the line of the angle between the mean vertex normals on either side, within 4 mean
  * edge lengths) is below min(45°, k × the median dihedral angle of the mesh's edges), when that median, the
- * noise floor, is at least 10° (on a clean mesh there is no filter). The paper's literal procedure is
+ * noise floor, is at least 10° (on a clean mesh there is no filter). With `spur_length` > 0, lines of at most 20
+ * mean edge lengths whose every point lies within 2 of another line are dropped as well, shortest first (under
+ * noise, short branches and small loops beside the line of a crease cut it at their junctions), and the lines
+ * they touched continue through those junctions. The paper's literal procedure is
  * `snap_to_vertices(false).gap_bridging(0).spur_length(0)`.
  *
  * A polyline is a `std::vector<GT::Point_3>`; it is closed iff `front() == back()`. Lines are split at
@@ -130,7 +133,8 @@ Valley_options valley_options_from_parameters(const NP& np, double default_contr
  *     \cgalParamDefault{2.5}
  *   \cgalParamNEnd
  *   \cgalParamNBegin{spur_length}
- *     \cgalParamDescription{branches from a junction to a free end shorter than this are removed; 0 disables}
+ *     \cgalParamDescription{branches from a junction to a free end shorter than this are removed; 0 disables
+ *       this and the dropping of short lines beside others (above)}
  *     \cgalParamType{double \f$\ge 0\f$, in mean edge lengths}
  *     \cgalParamDefault{2}
  *   \cgalParamNEnd

@@ -110,7 +110,8 @@ std::vector<std::vector<Vec3> > input_edge_lines(const InputGeometry& input, con
       vg.add_segment(node(e.first.first), node(e.first.second));
   }
   prune_spurs(vg, o.spur_length, samples.h);
-  return filtered_polylines(vg, 0., o.gap_bridging, samples.h, [](const std::vector<std::size_t>&) { return true; }); // no T(C): see above
+  // No T(C) (see above), and every input edge that passed is kept: lines beside each other are distinct creases.
+  return filtered_polylines(vg, 0., o.gap_bridging, samples.h, [](const std::vector<std::size_t>&) { return true; }, false);
 }
 
 } // namespace internal

@@ -22,6 +22,7 @@
 #include <CGAL/Feature_lines/internal/corner_split.h>
 #include <CGAL/Feature_lines/internal/dihedral_angles.h>
 #include <CGAL/Feature_lines/internal/gap_join.h>
+#include <CGAL/Feature_lines/internal/redundant_lines.h>
 #include <CGAL/Feature_lines/internal/valley_fit.h>
 #include <CGAL/Feature_lines/internal/valley_graph.h>
 #include <CGAL/Feature_lines/internal/valley_graph_repair.h>
@@ -74,19 +75,22 @@ inline void check_valley_options(const Valley_options& o, const char* function)
   check(o.contrast_threshold, "contrast_threshold");
 }
 
-// The chains of vg with T(C) >= `saliency_threshold` that `keep` accepts, re-chained (a junction left
-// with two lines becomes an inner point), joined across gaps of at most `gap_join_factor` ×
-// `gap_bridging` between facing free ends (none if 0) and split at corners; `h`: the mean edge length
-// of T(C) and of the gaps.
+// The chains of vg with T(C) >= `saliency_threshold` that `keep` accepts, without the short lines beside
+// others where `drop_redundant` (valley lines: `redundant_lines.h`), re-chained (a junction left with two
+// lines becomes an inner point), joined across gaps of at most `gap_join_factor` × `gap_bridging` between
+// facing free ends (none if 0) and split at corners; `h`: the mean edge length of T(C) and of the gaps.
 template <class Keep>
 std::vector<std::vector<Vec3> > filtered_polylines(const Valley_graph& vg, double saliency_threshold, double gap_bridging,
-                                                   double h, const Keep& keep, std::vector<double>* saliency_out = nullptr)
+                                                   double h, const Keep& keep, bool drop_redundant,
+                                                   std::vector<double>* saliency_out = nullptr)
 {
   Valley_graph kept = vg;
   for(auto& a : kept.adjacency) a.clear();
   for(const auto& c : chain_polylines(vg))
     if(saliency(vg, c, h) >= saliency_threshold && keep(c))
       for(std::size_t k = 0; k + 1 < c.size(); ++k) kept.add_segment(c[k], c[k + 1]);
+  if(drop_redundant)
+    drop_redundant_lines(kept, Valley_tuning::redundant_offset_edges * h, Valley_tuning::redundant_max_length_edges * h);
   std::vector<std::vector<Vec3> > lines;
   std::vector<std::vector<std::size_t> > chains = chain_polylines(kept);
   if(gap_bridging > 0) chains = join_across_gaps(kept, chains, h, Valley_tuning::gap_join_factor * gap_bridging);
@@ -141,7 +145,7 @@ std::vector<std::vector<Vec3> > extract_valley_polylines(const Basic_surface_geo
 
   const Contrast_filter<Basic_surface_geometry<T> > contrast(
       g, vg, min_contrast_radians(g, o.contrast_threshold, o.noise_floor_radians), h_fit);
-  return filtered_polylines(vg, o.saliency_threshold, o.gap_bridging, h, contrast, saliency_out);
+  return filtered_polylines(vg, o.saliency_threshold, o.gap_bridging, h, contrast, o.spur_length > 0, saliency_out);
 }
 
 } // namespace internal

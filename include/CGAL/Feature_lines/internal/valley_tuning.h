@@ -63,6 +63,12 @@ struct Valley_tuning
   // directions within the cone above): there the noise of the ends' positions sets the gap's direction.
   static constexpr double gap_join_near_edges = 3.;
 
+  // ---- redundant lines, redundant_lines.h
+  // Valley lines of at most this length whose every node lies within the offset below of another line
+  // are dropped: under noise, short branches and loops beside a crease's line cut it at their junctions.
+  static constexpr double redundant_max_length_edges = 20.;
+  static constexpr double redundant_offset_edges = 2.;
+
   // ---- contrast filter, contrast_filter.h
   // Radius of the discs on either side of a line whose mean normals are compared.
   static constexpr double contrast_radius_edges = 4.;
