@@ -523,8 +523,10 @@ TEST(ValleyLines, FacingFreeEndsAreJoinedAcrossShortGaps)
 namespace {
 
 // The numbers of nodes of the lines filtered_polylines() gives (no T(C), no gap join, h = 0.1) for a line
-// of 40 segments along +x and one more path of `points`, starting at node `from` of the line if not none.
-std::vector<std::size_t> filtered_with_path(std::size_t from, const std::vector<FL::internal::Vec3>& points)
+// of 40 segments along +x and one more path of `points`, starting at node `from` of the line and ending at
+// its node `to`, each if not beyond the line's 41 nodes.
+std::vector<std::size_t> filtered_with_path(std::size_t from, const std::vector<FL::internal::Vec3>& points,
+                                            std::size_t to = 1000)
 {
   FL::internal::Valley_graph vg;
   const std::vector<std::size_t> line = add_line(vg, FL::internal::Vec3(0, 0, 0), FL::internal::Vec3(1, 0, 0), 40);
@@ -537,6 +539,7 @@ std::vector<std::size_t> filtered_with_path(std::size_t from, const std::vector<
     if(last < vg.nodes.size() - 1) vg.add_segment(last, vg.nodes.size() - 1);
     last = vg.nodes.size() - 1;
   }
+  if(to < line.size()) vg.add_segment(last, line[to]);
   std::vector<std::size_t> sizes;
   for(const auto& l : FL::internal::filtered_polylines(vg, 0., 0., 0.1, [](const std::vector<std::size_t>&) { return true; }, true))
     sizes.push_back(l.size());
@@ -573,24 +576,7 @@ TEST(ValleyLines, ShortLinesBesideOthersAreDropped)
   EXPECT_EQ(filtered_with_path(none, row(2., 0.5 * offset, short_steps)), (Sizes{41}));
   EXPECT_EQ(filtered_with_path(none, row(2., 1.5 * offset, short_steps)), (Sizes{short_steps + 1u, 41}));
   // A small loop on the line (a second path from node 20 to node 24): one of its two sides is dropped.
-  const std::vector<Vec3> loop = row(2.1, 0.5 * offset, 2);
-  {
-    FL::internal::Valley_graph vg;
-    const std::vector<std::size_t> line = add_line(vg, Vec3(0, 0, 0), Vec3(1, 0, 0), 40);
-    std::size_t last = line[20];
-    for(const Vec3& p : loop) {
-      FL::internal::Valley_graph::Node n{};
-      n.point = p;
-      vg.nodes.push_back(n);
-      vg.adjacency.emplace_back();
-      vg.add_segment(last, vg.nodes.size() - 1);
-      last = vg.nodes.size() - 1;
-    }
-    vg.add_segment(last, line[24]);
-    const auto lines = FL::internal::filtered_polylines(vg, 0., 0., 0.1, [](const std::vector<std::size_t>&) { return true; }, true);
-    ASSERT_EQ(lines.size(), 1u);
-    EXPECT_EQ(lines[0].size(), 41u);
-  }
+  EXPECT_EQ(filtered_with_path(20, row(2.1, 0.5 * offset, 2), 24), (Sizes{41}));
 }
 
 TEST(ValleyLines, CellPairSearchFindsEveryNearPair)

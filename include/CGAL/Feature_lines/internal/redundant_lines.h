@@ -35,13 +35,13 @@ inline double point_segment_distance(const Vec3& p, const Vec3& a, const Vec3& b
 inline void drop_redundant_lines(Valley_graph& vg, double offset, double max_length)
 {
   if(!(offset > 0) || !(max_length > 0)) return;
-  std::vector<std::vector<std::size_t> > candidates;
+  std::vector<std::pair<double, std::vector<std::size_t> > > by_length;
   for(auto& c : chain_polylines(vg))
-    if(chain_length(vg, c) <= max_length) candidates.push_back(std::move(c));
-  if(candidates.empty()) return;
-  std::stable_sort(candidates.begin(), candidates.end(), [&](const auto& a, const auto& b) {
-    return chain_length(vg, a) < chain_length(vg, b);
-  });
+    if(const double length = chain_length(vg, c); length <= max_length) by_length.emplace_back(length, std::move(c));
+  if(by_length.empty()) return;
+  std::stable_sort(by_length.begin(), by_length.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<std::vector<std::size_t> > candidates;
+  for(auto& [length, c] : by_length) candidates.push_back(std::move(c));
 
   // The nodes, and points at most `offset` apart along the longer segments (owned by their first node): a
   // segment within `offset` of a node then has one of these within 1.5 `offset` of it.
@@ -79,10 +79,10 @@ inline void drop_redundant_lines(Valley_graph& vg, double offset, double max_len
     std::vector<std::pair<std::size_t, std::size_t> > own;
     for(std::size_t k = 0; k + 1 < c.size(); ++k) own.emplace_back((std::min)(c[k], c[k + 1]), (std::max)(c[k], c[k + 1]));
     std::sort(own.begin(), own.end());
+    if(own.empty()) continue;
     auto is_own = [&](std::size_t a, std::size_t b) {
       return std::binary_search(own.begin(), own.end(), std::make_pair((std::min)(a, b), (std::max)(a, b)));
     };
-    if(own.empty()) continue;
     auto covered = [&](std::size_t p) {
       auto near_segment_at = [&](std::size_t q) {
         for(std::size_t r : vg.adjacency[q])
@@ -96,14 +96,7 @@ inline void drop_redundant_lines(Valley_graph& vg, double offset, double max_len
       return false;
     };
     if(!std::all_of(c.begin(), c.end(), covered)) continue;
-    for(const auto& [a, b] : own) {
-      auto drop = [&](std::size_t from, std::size_t to) {
-        auto& adjacent = vg.adjacency[from];
-        adjacent.erase(std::remove(adjacent.begin(), adjacent.end(), to), adjacent.end());
-      };
-      drop(a, b);
-      drop(b, a);
-    }
+    for(const auto& [a, b] : own) vg.remove_segment(a, b);
   }
 }
 
