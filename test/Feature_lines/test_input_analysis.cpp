@@ -146,7 +146,7 @@ TEST(InputAnalysis, TessellatedFilletIsNoLineEvenWhereItsStripsBendLikeACrease)
   EXPECT_EQ(clean_lines(bent_sheet(90., 1)).size(), 1u);
 }
 
-TEST(CanyonOnGradedMesh, CoarseFacesScaleTheGradientByTheirEdgeLengthRatio)
+TEST(CanyonOnGradedMesh, CoarseFacesScaleTheGradientByTheirAreaRatio)
 {
   // A unit-height strip of squares split in two: 40 columns of width 1/40, then 10 of width 4/40, so that
   // the coarse faces have 4 times the area of the fine ones and the mean face area is 1.6 fine faces.
@@ -168,19 +168,35 @@ TEST(CanyonOnGradedMesh, CoarseFacesScaleTheGradientByTheirEdgeLengthRatio)
   const std::vector<double> factor = I::coarse_face_gradient_factors(g);
   ASSERT_EQ(factor.size(), g.number_of_vertices());
   const double fine_area = 0.5 * h / double(rows), mean_area = 1.6 * fine_area;
-  const double coarse_factor = std::sqrt(4. * fine_area / (I::coarse_face_area_ratio * mean_area));
+  const double coarse_factor = 4. * fine_area / (I::coarse_face_area_ratio * mean_area);
   std::size_t fine_vertices = 0, coarse_vertices = 0;
   for(std::size_t v = 0; v < g.number_of_vertices(); ++v) {
     const double px = g.input_points[v].x();
     if(px < x[fine] - 0.5 * h) { EXPECT_EQ(factor[v], 1.); ++fine_vertices; }
-    if(px > x[fine] + 2. * h) { EXPECT_NEAR(factor[v], coarse_factor, 1e-9); ++coarse_vertices; }
+    // beyond the first coarse column, whose vertices have neighbours with fine faces
+    if(px > x[fine] + 5. * h) { EXPECT_NEAR(factor[v], coarse_factor, 1e-9); ++coarse_vertices; }
   }
-  EXPECT_GT(coarse_factor, 1.1);
+  EXPECT_GT(coarse_factor, 1.2);
   EXPECT_GT(fine_vertices, 1000u);
   EXPECT_GT(coarse_vertices, 300u);
   // Even faces: 1 everywhere.
-  const Mesh sphere = test_meshes::to_mesh<Mesh>(test_meshes::icosphere(3));
+  Mesh sphere = test_meshes::to_mesh<Mesh>(test_meshes::icosphere(3));
   for(double f : I::coarse_face_gradient_factors(Geometry(sphere, get(CGAL::vertex_point, sphere)))) EXPECT_EQ(f, 1.);
+  // One vertex moved out, as noise does: its own faces average more than the coarse area, but its
+  // neighbours' rings do not, and it is not a coarse part.
+  const auto moved = *vertices(sphere).begin();
+  const auto p = get(CGAL::vertex_point, sphere, moved);
+  put(CGAL::vertex_point, sphere, moved, CGAL::ORIGIN + 1.3 * (p - CGAL::ORIGIN));
+  const Geometry stretched(sphere, get(CGAL::vertex_point, sphere));
+  double total = 0.;
+  for(double a : stretched.face_area) total += a;
+  std::size_t i = 0; // the moved vertex, in the geometry's index order
+  for(std::size_t v = 1; v < stretched.number_of_vertices(); ++v)
+    if(stretched.input_points[v].norm() > stretched.input_points[i].norm()) i = v;
+  ASSERT_NEAR(stretched.input_points[i].norm(), 1.3, 1e-9);
+  const double own = stretched.ring_area[i] / double(stretched.vertex_faces[i].size());
+  EXPECT_GT(own, I::coarse_face_area_ratio * total / double(stretched.face_area.size()));
+  EXPECT_EQ(I::coarse_face_gradient_factors(stretched)[i], 1.);
 }
 
 TEST(InputAnalysis, FineMeshIsNotRefined)

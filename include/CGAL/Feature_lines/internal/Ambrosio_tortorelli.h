@@ -51,23 +51,34 @@ struct Canyon_parameters
 };
 
 /// On a graded mesh a jump of u across a face makes a gradient as many times smaller as the face is wider,
-/// so that z would not react to the creases of its coarse parts. Where the faces around a vertex are on
-/// average more than this many times the mean face area of the mesh, |∇u|² in (3.11) is multiplied by the
-/// ratio of their edge length to that of faces of this area: sqrt(mean area around / (ratio × mean area)).
+/// and |∇u|² as many times smaller as it has more area, so that z would not react to the creases of its
+/// coarse parts. Where the faces around a vertex are on average more than this many times the mean face
+/// area of the mesh, |∇u|² in (3.11) is multiplied by the ratio of their area to this ratio × the mean
+/// area: the jump across them then weighs as across faces of that area.
 constexpr double coarse_face_area_ratio = 2.;
 
 /// The factor of |∇u|² in (3.11) at each vertex of g (see `coarse_face_area_ratio`): 1 but in coarse parts.
+/// The area around a vertex is the mean face area of its ring averaged over the vertex and its neighbours:
+/// noise stretches single faces (after a midpoint subdivision a vertex inside an input edge has the faces of
+/// only two input faces around it), and a graded mesh changes its size over several rings.
 template <class Geometry>
 std::vector<double> coarse_face_gradient_factors(const Geometry& g)
 {
-  std::vector<double> factor(g.number_of_vertices(), 1.);
+  const std::size_t n = g.number_of_vertices();
+  std::vector<double> factor(n, 1.);
   double total = 0.;
   for(double a : g.face_area) total += a;
   if(g.face_area.empty() || !(total > 0)) return factor;
   const double coarse_area = coarse_face_area_ratio * total / double(g.face_area.size());
-  for(std::size_t i = 0; i < factor.size(); ++i) {
-    const std::size_t faces = g.vertex_faces[i].size();
-    if(faces > 0) factor[i] = std::sqrt((std::max)(1., g.ring_area[i] / double(faces) / coarse_area));
+  std::vector<double> ring_mean(n, 0.);
+  for(std::size_t i = 0; i < n; ++i)
+    if(!g.vertex_faces[i].empty()) ring_mean[i] = g.ring_area[i] / double(g.vertex_faces[i].size());
+  const auto& ring = g.stiffness; // column i: the 1-ring of i and i itself
+  for(std::size_t i = 0; i < n; ++i) {
+    double sum = 0.;
+    const Eigen::Index begin = ring.outerIndexPtr()[i], end = ring.outerIndexPtr()[i + 1];
+    for(Eigen::Index k = begin; k < end; ++k) sum += ring_mean[std::size_t(ring.innerIndexPtr()[k])];
+    if(end > begin) factor[i] = (std::max)(1., sum / double(end - begin) / coarse_area);
   }
   return factor;
 }
