@@ -18,6 +18,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <limits>
 #include <utility>
 #include <vector>
 
@@ -35,8 +36,10 @@ struct Disc_walk
 
 // Angle in radians between the mean normals (weighted by vertex area) of the vertices within distance
 // r of vertex i on either side of the plane through i normal to the tangent `across` (vertices closer
-// than `contrast_band_fraction` × r to it are left out); 0 if a side is empty. Averaging over a disc,
-// not one edge, keeps the slivers of CAD meshes, whose normals noise flips, from counting.
+// than `contrast_band_fraction` × r to it are left out). Averaging over a disc, not one edge, keeps the
+// slivers of CAD meshes, whose normals noise flips, from counting. Infinite if a side is empty: the
+// faces around i are wider than the disc (the coarse parts of a graded mesh), and what cannot be
+// measured does not count against a line.
 template <class Geometry>
 double normal_jump_radians(const Geometry& g, std::size_t i, const Vec3& across, double r, Disc_walk& w)
 {
@@ -50,7 +53,7 @@ double normal_jump_radians(const Geometry& g, std::size_t i, const Vec3& across,
     for(int j : stiffness_column(g, v)) // the 1-ring of v, and v itself, stamped already
       if(w.stamp[j] != w.tag && (g.point(j) - g.point(i)).squaredNorm() <= r * r) { w.stamp[j] = w.tag; w.front.push_back(std::size_t(j)); }
   }
-  if(side[0].squaredNorm() == 0. || side[1].squaredNorm() == 0.) return 0.;
+  if(side[0].squaredNorm() == 0. || side[1].squaredNorm() == 0.) return std::numeric_limits<double>::infinity();
   return std::acos((std::max)(-1., (std::min)(1., side[0].normalized().dot(side[1].normalized()))));
 }
 

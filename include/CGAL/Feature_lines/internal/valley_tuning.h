@@ -70,7 +70,8 @@ struct Valley_tuning
   static constexpr double redundant_offset_edges = 2.;
 
   // ---- contrast filter, contrast_filter.h
-  // Radius of the discs on either side of a line whose mean normals are compared.
+  // Radius of the discs on either side of a line whose mean normals are compared (a disc with no vertex
+  // on a side, inside faces wider than it, measures nothing).
   static constexpr double contrast_radius_edges = 4.;
   // Vertices closer to the plane across the line than this fraction of the radius belong to neither side.
   static constexpr double contrast_band_fraction = 0.125;
