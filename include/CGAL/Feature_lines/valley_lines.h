@@ -68,17 +68,19 @@ Valley_options valley_options_from_parameters(const NP& np, double default_contr
  *   `interpolation`; two valley points in a triangle are joined, three meet at its centroid.
  *
  * Free ends are then joined across gaps of at most `gap_bridging` mean edge lengths (a bridge that
- * passes a point of another line goes through it; after the filters below, the free ends of two lines that
- * face each other across at most 4 × `gap_bridging` are joined too), dangling branches shorter than `spur_length` are
- * removed and links shorter than `spur_length` between two junctions are contracted, the segments are chained into polylines split at
- * junctions, and lines of saliency \f$T(C) = \sum_i |v_{i+1}-v_i| / (1 + (z_i + z_{i+1})/2)\f$ below
- * `saliency_threshold` are dropped, and with `contrast_threshold` k > 0 so are lines whose normal jump (the
- * 75th percentile along the line of the angle between the mean vertex normals on either side, within 4 mean
- * edge lengths; a point whose faces are wider than that, with no vertex on a side, counts as reaching it) is below min(45°, k × the median dihedral angle of the mesh's edges), when that median, the
- * noise floor, is at least 10° (on a clean mesh there is no filter). With `spur_length` > 0, lines of at most 20
- * mean edge lengths whose every point lies within 2 of another line are dropped as well, shortest first (under
- * noise, short branches and small loops beside the line of a crease cut it at their junctions), and the lines
- * they touched continue through those junctions. The paper's literal procedure is
+ * passes a point of another line goes through it; after the filters below, the free ends of two lines
+ * that face each other across at most 4 × `gap_bridging` are joined too), dangling branches shorter than
+ * `spur_length` are removed and links shorter than `spur_length` between two junctions are contracted,
+ * the segments are chained into polylines split at junctions, and lines of saliency
+ * \f$T(C) = \sum_i |v_{i+1}-v_i| / (1 + (z_i + z_{i+1})/2)\f$ below `saliency_threshold` are dropped,
+ * and with `contrast_threshold` k > 0 so are lines whose normal jump (the 75th percentile along the line
+ * of the angle between the mean vertex normals on either side, within 4 mean edge lengths; a point whose
+ * faces are wider than that, with no vertex on a side, counts as reaching it) is below min(45°, k × the
+ * median dihedral angle of the mesh's edges), when that median, the noise floor, is at least 10° (on a
+ * clean mesh there is no filter). With `spur_length` > 0, lines of at most 20 mean edge lengths whose
+ * every point lies within 2 of another line are dropped as well, shortest first (under noise, short
+ * branches and small loops beside the line of a crease cut it at their junctions), and the lines they
+ * touched continue through those junctions. The paper's literal procedure is
  * `snap_to_vertices(false).gap_bridging(0).spur_length(0)`.
  *
  * A polyline is a `std::vector<GT::Point_3>`; it is closed iff `front() == back()`. Lines are split at

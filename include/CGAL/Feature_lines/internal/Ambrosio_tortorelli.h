@@ -73,12 +73,11 @@ std::vector<double> coarse_face_gradient_factors(const Geometry& g)
   std::vector<double> ring_mean(n, 0.);
   for(std::size_t i = 0; i < n; ++i)
     if(!g.vertex_faces[i].empty()) ring_mean[i] = g.ring_area[i] / double(g.vertex_faces[i].size());
-  const auto& ring = g.stiffness; // column i: the 1-ring of i and i itself
   for(std::size_t i = 0; i < n; ++i) {
+    const Stiffness_column ring = stiffness_column(g, i); // the 1-ring of i and i itself
     double sum = 0.;
-    const Eigen::Index begin = ring.outerIndexPtr()[i], end = ring.outerIndexPtr()[i + 1];
-    for(Eigen::Index k = begin; k < end; ++k) sum += ring_mean[std::size_t(ring.innerIndexPtr()[k])];
-    if(end > begin) factor[i] = (std::max)(1., sum / double(end - begin) / coarse_area);
+    for(int j : ring) sum += ring_mean[std::size_t(j)];
+    if(ring.end() > ring.begin()) factor[i] = (std::max)(1., sum / double(ring.end() - ring.begin()) / coarse_area);
   }
   return factor;
 }

@@ -16,6 +16,7 @@
 #include <CGAL/Feature_lines/internal/parallel.h>
 #include <CGAL/Feature_lines/internal/sorted_lower_bound.h>
 #include <CGAL/Simple_cartesian.h>
+#include <CGAL/assertions.h>
 #include <CGAL/Spatial_sort_traits_adapter_3.h>
 #include <CGAL/hilbert_sort.h>
 #include <CGAL/property_map.h>
@@ -27,6 +28,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <limits>
 #include <stdexcept>
@@ -448,6 +450,23 @@ private:
 };
 
 typedef Basic_surface_geometry<> Surface_geometry;
+
+// The vertices of the faces around a mesh vertex, itself included, ascending: the pattern of its
+// column of the stiffness matrix, read in place.
+struct Stiffness_column
+{
+  const int *first, *last;
+  const int* begin() const { return first; }
+  const int* end() const { return last; }
+};
+
+template <class Geometry>
+Stiffness_column stiffness_column(const Geometry& g, std::size_t i)
+{
+  CGAL_precondition(std::size_t(g.stiffness.cols()) == g.number_of_vertices());
+  const int* inner = g.stiffness.innerIndexPtr();
+  return {inner + g.stiffness.outerIndexPtr()[i], inner + g.stiffness.outerIndexPtr()[i + 1]};
+}
 
 } // namespace internal
 } // namespace Feature_lines

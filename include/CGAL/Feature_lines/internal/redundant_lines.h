@@ -40,8 +40,6 @@ inline void drop_redundant_lines(Valley_graph& vg, double offset, double max_len
     if(const double length = chain_length(vg, c); length <= max_length) by_length.emplace_back(length, std::move(c));
   if(by_length.empty()) return;
   std::stable_sort(by_length.begin(), by_length.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-  std::vector<std::vector<std::size_t> > candidates;
-  for(auto& [length, c] : by_length) candidates.push_back(std::move(c));
 
   // The nodes, and points at most `offset` apart along the longer segments (owned by their first node): a
   // segment within `offset` of a node then has one of these within 1.5 `offset` of it.
@@ -65,7 +63,7 @@ inline void drop_redundant_lines(Valley_graph& vg, double offset, double max_len
     }
   }
   std::vector<char> in_candidate(vg.nodes.size(), 0);
-  for(const auto& c : candidates)
+  for(const auto& [length, c] : by_length)
     for(std::size_t n : c) in_candidate[n] = 1;
   std::vector<std::size_t> items(points.size());
   for(std::size_t i = 0; i < items.size(); ++i) items[i] = i;
@@ -75,7 +73,7 @@ inline void drop_redundant_lines(Valley_graph& vg, double offset, double max_len
     if(is_node[j] && in_candidate[owner[j]]) near[owner[j]].push_back(owner[i]);
   });
 
-  for(const auto& c : candidates) {
+  for(const auto& [length, c] : by_length) {
     std::vector<std::pair<std::size_t, std::size_t> > own;
     for(std::size_t k = 0; k + 1 < c.size(); ++k) own.emplace_back((std::min)(c[k], c[k + 1]), (std::max)(c[k], c[k + 1]));
     std::sort(own.begin(), own.end());

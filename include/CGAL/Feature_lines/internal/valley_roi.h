@@ -75,23 +75,6 @@ struct Valley_roi
   }
 };
 
-// The vertices of the faces around a mesh vertex, itself included, ascending: the pattern of its
-// column of the stiffness matrix, read in place.
-struct Stiffness_column
-{
-  const int *first, *last;
-  const int* begin() const { return first; }
-  const int* end() const { return last; }
-};
-
-template <class Geometry>
-Stiffness_column stiffness_column(const Geometry& g, std::size_t i)
-{
-  CGAL_precondition(std::size_t(g.stiffness.cols()) == g.number_of_vertices());
-  const int* inner = g.stiffness.innerIndexPtr();
-  return {inner + g.stiffness.outerIndexPtr()[i], inner + g.stiffness.outerIndexPtr()[i + 1]};
-}
-
 // The sorted 1-ring of any mesh vertex: its stiffness column less itself.
 template <class Geometry>
 void one_ring(const Geometry& g, std::size_t i, std::vector<std::size_t>& r)
