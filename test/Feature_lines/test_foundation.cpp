@@ -1,6 +1,7 @@
 // Discrete operators, measure functions and named parameters (issue: package foundation).
 #include <CGAL/Feature_lines/measure_functions.h>
 #include <CGAL/Feature_lines/named_parameters.h>
+#include <CGAL/Feature_lines/internal/huge_pages.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polyhedron_3.h>
@@ -12,7 +13,11 @@
 #include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
 
 #include <algorithm>
+#include <cstdint>
+#include <cstdio>
 #include <cstring>
+#include <fstream>
+#include <string>
 #include <gtest/gtest.h>
 
 #include "test_meshes.h"
@@ -431,5 +436,53 @@ TEST(Build, CgalAssertionsFire)
   EXPECT_THROW(CGAL_assertion(two == 3), CGAL::Assertion_exception);
   EXPECT_THROW(CGAL_precondition(two == 3), CGAL::Precondition_exception);
   EXPECT_NO_THROW(CGAL_assertion(two == 2));
+#endif
+}
+
+namespace {
+
+// The flags of the mapping of this process that holds `p`, from /proc/self/smaps ("" if not found).
+std::string mapping_flags(const void* p)
+{
+  std::ifstream smaps("/proc/self/smaps");
+  const auto address = reinterpret_cast<std::uintptr_t>(p);
+  bool inside = false;
+  for(std::string line; std::getline(smaps, line);) {
+    unsigned long long begin = 0, end = 0;
+    if(std::sscanf(line.c_str(), "%llx-%llx ", &begin, &end) == 2 && line.find(':') > line.find(' '))
+      inside = begin <= address && address < end;
+    else if(inside && line.rfind("VmFlags:", 0) == 0)
+      return line;
+  }
+  return "";
+}
+
+} // namespace
+
+// Large arrays are advised for transparent huge pages before they are written, and keep the values
+// asked for; the advice is visible as the mapping's "hg" flag (Linux with transparent huge pages).
+TEST(HugePages, LargeArraysAreAdvisedAndKeepTheirValues)
+{
+  const std::size_t n = 3 * FL::internal::huge_page_array_min_bytes / sizeof(double);
+  std::vector<double> v;
+  FL::internal::assign_in_huge_pages(v, n, 0.5);
+  ASSERT_EQ(v.size(), n);
+  EXPECT_TRUE(std::all_of(v.begin(), v.end(), [](double x) { return x == 0.5; }));
+  FL::internal::assign_in_huge_pages(v, 10, 2.); // shrinking keeps the memory, and assigns
+  EXPECT_EQ(v, std::vector<double>(10, 2.));
+  std::vector<int> w;
+  FL::internal::reserve_in_huge_pages(w, n);
+  EXPECT_TRUE(w.empty());
+  EXPECT_GE(w.capacity(), n);
+  const Eigen::MatrixXd m = Eigen::MatrixXd::Random(Eigen::Index(n / 3), 3);
+  EXPECT_EQ(FL::internal::matrix_in_huge_pages(m), m);
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+  if(!std::ifstream("/sys/kernel/mm/transparent_hugepage/enabled"))
+    GTEST_SKIP() << "this kernel has no transparent huge pages";
+  std::vector<double> big;
+  FL::internal::assign_in_huge_pages(big, n, 1.);
+  const std::string flags = mapping_flags(big.data() + n / 2);
+  ASSERT_FALSE(flags.empty()) << "no mapping in /proc/self/smaps holds the array";
+  EXPECT_NE(flags.find(" hg"), std::string::npos) << flags;
 #endif
 }

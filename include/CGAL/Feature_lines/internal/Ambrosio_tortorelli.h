@@ -11,6 +11,7 @@
 #include <CGAL/Feature_lines/Smoothing_discretization.h>
 #include <CGAL/Feature_lines/internal/Discrete_geometry.h>
 #include <CGAL/Feature_lines/internal/Fixed_pattern_system.h>
+#include <CGAL/Feature_lines/internal/huge_pages.h>
 #include <CGAL/Feature_lines/internal/parallel.h>
 
 #include <Eigen/Core>
@@ -101,8 +102,8 @@ public:
   /// (Taken by value: pass a temporary or `std::move` it, and the measure is not copied.)
   Ambrosio_tortorelli(const Geometry& g, Eigen::MatrixXd u0, const Canyon_parameters& p,
                       const USolver& u_solver, const ZSolver& z_solver)
-    : g_(g), gradient_factor_(uneven_factors_or_none(coarse_face_gradient_factors(g))), p_(p), u0_(std::move(u0)), u_(u0_),
-      z_storage_(Eigen::MatrixXd::Ones(Eigen::Index(g.number_of_vertices()), 1)), z_(z_storage_.data(), z_storage_.rows()),
+    : g_(g), gradient_factor_(uneven_factors_or_none(coarse_face_gradient_factors(g))), p_(p), u0_(std::move(u0)), u_(matrix_in_huge_pages(u0_)),
+      z_storage_(matrix_in_huge_pages(Eigen::MatrixXd::Ones(Eigen::Index(g.number_of_vertices()), 1))), z_(z_storage_.data(), z_storage_.rows()),
       u_system_(u_solver, g.stiffness, values_, "u-system (3.10)"),
       z_system_(z_solver, g.stiffness, values_, "z-system (3.11)")
   {
@@ -201,7 +202,7 @@ private:
   void start_from_extrapolation(M& x, Eigen::MatrixXd& previous) const
   {
     if(iterations_ == 0) {
-      previous = x;
+      previous = matrix_in_huge_pages(x);
       return;
     }
     parallel_for_each_index(x.rows(), [&](std::ptrdiff_t i) {
@@ -235,8 +236,8 @@ private:
     bool short_rows = true;
     for(Eigen::Index i = 0; i < g_.stiffness.outerSize(); ++i)
       short_rows = short_rows && row_start[i + 1] - row_start[i] <= 65535;
-    if(short_rows) face_offset_.resize(F.size());
-    else face_position_.resize(F.size());
+    if(short_rows) assign_in_huge_pages(face_offset_, F.size());
+    else assign_in_huge_pages(face_position_, F.size());
     parallel_for_each_index(std::ptrdiff_t(F.size()), [&](std::ptrdiff_t f) {
       for(int a = 0; a < 3; ++a)
         for(int b = 0; b < 3; ++b) {

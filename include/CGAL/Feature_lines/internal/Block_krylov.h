@@ -15,6 +15,7 @@
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
 
+#include <CGAL/Feature_lines/internal/huge_pages.h>
 #include <CGAL/Feature_lines/internal/parallel.h>
 #include <CGAL/Feature_lines/internal/sorted_lower_bound.h>
 
@@ -408,10 +409,7 @@ private:
   {
     for(std::size_t v = 0; v < vectors; ++v) {
       std::vector<W>& buffer = buffers<W>()[v];
-      if(buffer.size() < std::size_t(n * k)) {
-        std::vector<W>().swap(buffer); // not copied into the larger one
-        buffer.resize(std::size_t(n * k));
-      }
+      if(buffer.size() < std::size_t(n * k)) assign_in_huge_pages(buffer, std::size_t(n * k));
     }
     n_ = n;
     blocks_ = number_of_blocks(n);

@@ -12,6 +12,7 @@
 #include <CGAL/boost/graph/iterator.h>
 #include <CGAL/Dynamic_property_map.h>
 #include <CGAL/Feature_lines/internal/Surface_geometry.h>
+#include <CGAL/Feature_lines/internal/huge_pages.h>
 #include <CGAL/Feature_lines/internal/parallel.h>
 #include <CGAL/number_utils.h>
 
@@ -80,8 +81,8 @@ private:
     // twice) bound the sizes; the 32-bit face and vertex indices then fit too.
     if(double(vertex_range(tm).size()) + 6. * double(face_range(tm).size()) > double(INT_MAX))
       throw std::length_error("CGAL::Feature_lines: the mesh is too large for int sparse-matrix indices");
-    handles.reserve(vertex_range(tm).size());
-    points_in_mesh_order.reserve(handles.capacity());
+    reserve_in_huge_pages(handles, vertex_range(tm).size());
+    reserve_in_huge_pages(points_in_mesh_order, handles.capacity());
     for(vertex_descriptor v : vertex_range(tm)) {
       const auto& p = get(vpm, v);
       const Vec3 q(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
@@ -92,6 +93,8 @@ private:
     }
     {
       const std::vector<std::size_t> order = hilbert_order(points_in_mesh_order);
+      mesh_position.clear();
+      reserve_in_huge_pages(mesh_position, order.size());
       mesh_position.assign(order.begin(), order.end());
     }
     // In the mesh's order, which keeps its connectivity in cache (4x faster than in ours at 600K vertices).
@@ -99,9 +102,12 @@ private:
     parallel_for_each_index(std::ptrdiff_t(handles.size()), [&](std::ptrdiff_t k) {
       border[std::size_t(k)] = CGAL::is_border(handles[std::size_t(k)], tm) != boost::none;
     });
-    vertex_handles.reserve(handles.size());
-    input_points.reserve(handles.size());
-    vertex_is_border.reserve(handles.size());
+    vertex_handles.clear();
+    input_points.clear();
+    vertex_is_border.clear();
+    reserve_in_huge_pages(vertex_handles, handles.size());
+    reserve_in_huge_pages(input_points, handles.size());
+    reserve_in_huge_pages(vertex_is_border, handles.size());
     for(std::size_t k : mesh_position) {
       put(vertex_index, handles[k], vertex_handles.size());
       vertex_handles.push_back(handles[k]);
@@ -109,7 +115,7 @@ private:
       vertex_is_border.push_back(border[k]);
     }
     std::vector<std::array<Index_lists::Index, 3> > in_mesh_order;
-    in_mesh_order.reserve(face_range(tm).size());
+    reserve_in_huge_pages(in_mesh_order, face_range(tm).size());
     for(face_descriptor f : face_range(tm)) {
       std::array<Index_lists::Index, 3> t;
       int c = 0;

@@ -13,6 +13,7 @@
 #define CGAL_FEATURE_LINES_INTERNAL_FIXED_PATTERN_SYSTEM_H
 
 #include <CGAL/Feature_lines/internal/Block_krylov.h>
+#include <CGAL/Feature_lines/internal/huge_pages.h>
 
 #include <Eigen/SparseCore>
 
@@ -66,7 +67,7 @@ public:
                        const char* name)
     : solver_(solver), name_(name), pattern_(pattern), values_(values), diagonal_(std::size_t(pattern.rows()))
   {
-    values_.resize(std::size_t(pattern.nonZeros()), 0.);
+    if(values_.size() != std::size_t(pattern.nonZeros())) assign_in_huge_pages(values_, std::size_t(pattern.nonZeros()), 0.);
     for(Eigen::Index i = 0; i < pattern.rows(); ++i) diagonal_[std::size_t(i)] = int(position(i, i));
     if constexpr(!Has_factor_rows<Solver>::value) {
       const int n = int(pattern.rows());

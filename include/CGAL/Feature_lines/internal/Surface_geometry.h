@@ -13,6 +13,7 @@
 #ifndef CGAL_FEATURE_LINES_INTERNAL_SURFACE_GEOMETRY_H
 #define CGAL_FEATURE_LINES_INTERNAL_SURFACE_GEOMETRY_H
 
+#include <CGAL/Feature_lines/internal/huge_pages.h>
 #include <CGAL/Feature_lines/internal/parallel.h>
 #include <CGAL/Feature_lines/internal/sorted_lower_bound.h>
 #include <CGAL/Simple_cartesian.h>
@@ -246,7 +247,7 @@ protected:
     std::vector<std::size_t> next(number_of_vertices() + 1, 0);
     for(const auto& t : in_mesh_order) ++next[first_vertex(t) + 1];
     for(std::size_t i = 0; i < number_of_vertices(); ++i) next[i + 1] += next[i];
-    faces.resize(in_mesh_order.size());
+    assign_in_huge_pages(faces, in_mesh_order.size());
     for(const auto& t : in_mesh_order) faces[next[first_vertex(t)]++] = t;
   }
 
@@ -257,7 +258,8 @@ protected:
     normalize(unit_edge_length);
     compute_faces();
     compute_vertex_faces();
-    std::vector<std::array<double, 3> > cot(faces.size()); // needed twice while building
+    std::vector<std::array<double, 3> > cot; // needed twice while building
+    assign_in_huge_pages(cot, faces.size());
     parallel_for_each_index(std::ptrdiff_t(faces.size()), [&](std::ptrdiff_t f) { cot[std::size_t(f)] = corner_cotangents(std::size_t(f)); });
     compute_vertices(cot);
     assemble_stiffness(cot);
@@ -269,10 +271,11 @@ protected:
   {
     typedef CGAL::Simple_cartesian<double> Sort_kernel;
     std::vector<Sort_kernel::Point_3> p;
-    p.reserve(points.size());
+    reserve_in_huge_pages(p, points.size());
     for(const Vec3& q : points) p.emplace_back(q.x(), q.y(), q.z());
-    std::vector<std::size_t> order(points.size());
-    for(std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::vector<std::size_t> order;
+    reserve_in_huge_pages(order, points.size());
+    for(std::size_t i = 0; i < points.size(); ++i) order.push_back(i);
     typedef CGAL::Spatial_sort_traits_adapter_3<Sort_kernel, typename CGAL::Pointer_property_map<Sort_kernel::Point_3>::type> Traits;
     CGAL::hilbert_sort<CGAL::Parallel_if_available_tag>(order.begin(), order.end(), Traits(CGAL::make_property_map(p)));
     return order;
@@ -310,9 +313,9 @@ private:
   void compute_faces()
   {
     const std::size_t nf = faces.size();
-    face_area.assign(nf, 0.);
-    hat_gradient.assign(nf, {Vec3::Zero(), Vec3::Zero()});
-    face_is_degenerate.assign(nf, 0);
+    assign_in_huge_pages(face_area, nf, 0.);
+    assign_in_huge_pages(hat_gradient, nf, {Vec3::Zero(), Vec3::Zero()});
+    assign_in_huge_pages(face_is_degenerate, nf, char(0));
     parallel_for_each_index(std::ptrdiff_t(nf), [&](std::ptrdiff_t fi) {
       const std::size_t f = std::size_t(fi);
       const auto& t = faces[f];
@@ -339,11 +342,11 @@ private:
   void compute_vertex_faces()
   {
     const std::size_t nv = number_of_vertices();
-    vertex_faces.start.assign(nv + 1, 0);
+    assign_in_huge_pages(vertex_faces.start, nv + 1, Index_lists::Index(0));
     for(const auto& t : faces)
       for(std::size_t i : t) ++vertex_faces.start[i + 1];
     for(std::size_t i = 0; i < nv; ++i) vertex_faces.start[i + 1] += vertex_faces.start[i];
-    vertex_faces.index.resize(3 * faces.size());
+    assign_in_huge_pages(vertex_faces.index, 3 * faces.size());
     std::vector<Index_lists::Index> next(vertex_faces.start.begin(), vertex_faces.start.end() - 1);
     for(std::size_t f = 0; f < faces.size(); ++f)
       for(std::size_t i : faces[f]) vertex_faces.index[next[i]++] = Index_lists::Index(f);
@@ -365,8 +368,8 @@ private:
   void compute_vertices(const std::vector<std::array<double, 3> >& cot)
   {
     const std::size_t nv = number_of_vertices();
-    ring_area.assign(nv, 0.);
-    mixed_area.assign(nv, 0.);
+    assign_in_huge_pages(ring_area, nv, 0.);
+    assign_in_huge_pages(mixed_area, nv, 0.);
     parallel_for_each_index(std::ptrdiff_t(nv), [&](std::ptrdiff_t vi) {
       const std::size_t i = std::size_t(vi);
       for_each_corner_at(i, [&](std::size_t f, int c) {
@@ -418,6 +421,8 @@ private:
     stiffness.resizeNonZeros(outer[nv]);
     int* inner = stiffness.innerIndexPtr();
     double* value = stiffness.valuePtr();
+    advise_huge_pages(inner, std::size_t(outer[nv]) * sizeof(int));
+    advise_huge_pages(value, std::size_t(outer[nv]) * sizeof(double));
     for_each_block(std::ptrdiff_t(nv), [&](std::ptrdiff_t block, std::ptrdiff_t begin, std::ptrdiff_t) {
       std::vector<int>& columns = block_columns[std::size_t(block)];
       std::copy(columns.begin(), columns.end(), inner + outer[begin]);

@@ -6,6 +6,7 @@
 #ifndef CGAL_FEATURE_LINES_INTERNAL_DIHEDRAL_ANGLES_H
 #define CGAL_FEATURE_LINES_INTERNAL_DIHEDRAL_ANGLES_H
 
+#include <CGAL/Feature_lines/internal/huge_pages.h>
 #include <CGAL/Feature_lines/internal/parallel.h>
 
 #include <CGAL/number_type_config.h>
@@ -55,7 +56,8 @@ template <class Geometry, class EdgeValue>
 std::vector<double> sampled_face_edge_values(const Geometry& g, std::size_t stride, const EdgeValue& value)
 {
   const std::size_t n = (g.faces.size() + stride - 1) / stride;
-  std::vector<double> v(3 * n);
+  std::vector<double> v;
+  assign_in_huge_pages(v, 3 * n);
   parallel_for_each_index(std::ptrdiff_t(n), [&](std::ptrdiff_t k) {
     const auto& t = g.faces[std::size_t(k) * stride];
     for(int c = 0; c < 3; ++c) v[3 * std::size_t(k) + std::size_t(c)] = value(t[c], t[(c + 1) % 3]);

@@ -12,6 +12,7 @@
 #include <CGAL/Feature_lines/valley_lines.h>
 #include <CGAL/Feature_lines/internal/Input_analysis.h>
 #include <CGAL/Feature_lines/internal/Refined_surface.h>
+#include <CGAL/Feature_lines/internal/huge_pages.h>
 #include <CGAL/Feature_lines/internal/input_edge_lines.h>
 #include <CGAL/Feature_lines/internal/pipeline_measure.h>
 
@@ -92,6 +93,7 @@ Canyon_solution iterate_canyon(const Surface_geometry& g, Eigen::MatrixXd u0, co
   Ambrosio_tortorelli<Surface_geometry, US, ZS> at(g, std::move(u0), p, u_solver, z_solver);
   iterate(at, controls);
   Canyon_solution solution;
+  reserve_in_huge_pages(solution.canyon, std::size_t(at.canyon().size()));
   solution.canyon.assign(at.canyon().data(), at.canyon().data() + at.canyon().size());
   if(keep_smoothed) solution.smoothed = at.smoothed();
   solution.iterations = at.number_of_iterations();
