@@ -718,7 +718,7 @@ TEST(ValleyLines, ContrastIsThePercentileOfTheJumpsAlongTheLine)
   EXPECT_GT(pieces, 100u);
   EXPECT_TRUE(FL::internal::reaches_contrast(g, vg, {}, r, 10., w)); // nothing measured: kept
   // Discs narrower than the faces (the coarse parts of a graded mesh) hold no vertex on either side: the
-  // jump cannot be measured, and the line is kept whatever the threshold (before, it counted as 0).
+  // jump cannot be measured, and the line is kept whatever the threshold.
   const double narrow = 1e-3 * g.mean_edge_length * g.scale;
   const std::size_t i = vg.nodes[c.front()].support[0];
   EXPECT_TRUE(std::isinf(FL::internal::normal_jump_radians(g, i, w.normal[i].cross(Vec3::UnitY()).normalized(), narrow, w)));

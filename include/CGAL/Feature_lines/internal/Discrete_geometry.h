@@ -93,7 +93,6 @@ private:
     }
     {
       const std::vector<std::size_t> order = hilbert_order(points_in_mesh_order);
-      mesh_position.clear();
       reserve_in_huge_pages(mesh_position, order.size());
       mesh_position.assign(order.begin(), order.end());
     }
@@ -102,9 +101,6 @@ private:
     parallel_for_each_index(std::ptrdiff_t(handles.size()), [&](std::ptrdiff_t k) {
       border[std::size_t(k)] = CGAL::is_border(handles[std::size_t(k)], tm) != boost::none;
     });
-    vertex_handles.clear();
-    input_points.clear();
-    vertex_is_border.clear();
     reserve_in_huge_pages(vertex_handles, handles.size());
     reserve_in_huge_pages(input_points, handles.size());
     reserve_in_huge_pages(vertex_is_border, handles.size());
