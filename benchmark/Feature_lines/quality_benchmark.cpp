@@ -66,7 +66,7 @@ quality::Polylines ours(const Mesh& m, With_measure with_measure)
                 .epsilon(knob("epsilon", c.epsilon))
                 .time_step(knob("dt", c.time_step))
                 .number_of_iterations(unsigned(knob("iterations", FL::internal::default_number_of_iterations)))
-                .roi_threshold(knob("roi", v.roi_threshold))
+                .roi_threshold(knob("roi", -1.)) // negative: automatic
                 .saliency_threshold(knob("saliency", v.saliency_threshold))
                 .edge_length_unit(knob("unit", FL::default_edge_length_unit))
                 .gap_bridging(knob("gap", v.gap_bridging))

@@ -56,6 +56,7 @@ const char* usage =
     "  --measure: u0 (default normals); --refinement: internal subdivision to a mean edge of at most F x bbox diagonal (0: off)\n"
     "  --contrast, --sharp-edge-angle: the contrast filter on noisy meshes and the lines on input edges of clean coarse\n"
     "    meshes (defaults 1 and -1, automatic: from the angle histogram, with the normals measure; 0 otherwise; 0: off)\n"
+    "  --roi: the ROI threshold of z (default -1, automatic: 0.15, raised on fine noisy input; see detect_feature_lines)\n"
     "  --svg: line drawing of the visible lines for --camera (default: an oblique view of the bounding box)\n"
     "  --loop: N steps of Loop subdivision of the input first (4^N times the faces)\n"
     "  --record: print the run's record, one JSON line, to stdout instead of the summary (ok or failed)\n";
@@ -341,7 +342,7 @@ int main(int argc, char** argv)
                   .epsilon(number("epsilon", defaults.epsilon))
                   .time_step(number("time_step", defaults.time_step))
                   .number_of_iterations(unsigned(number("iterations", FL::internal::default_number_of_iterations)))
-                  .roi_threshold(number("roi", valley_defaults.roi_threshold))
+                  .roi_threshold(number("roi", -1.)) // negative: automatic
                   .saliency_threshold(number("saliency", valley_defaults.saliency_threshold))
                   .refinement(number("refinement", 0.01))
                   .contrast_threshold(number("contrast", normals ? FL::internal::default_contrast_threshold : 0.))

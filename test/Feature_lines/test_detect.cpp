@@ -332,6 +332,47 @@ TEST(Detect, CleanFilletedBlockKeepsItsCreasesAndNotItsFillets)
   EXPECT_EQ(detect(m, FL::parameters::sharp_edge_angle(-1.)), detect(m)); // negative: automatic, the default
 }
 
+// How much of the line x = 1/2 (y in [0, 1]) the lines cover within `tol`, and how many of their points lie
+// elsewhere within `band` of it.
+std::pair<double, std::size_t> middle_line_cover(const Lines& lines, double tol, double band)
+{
+  std::set<int> covered; // y in hundredths
+  std::size_t beside = 0;
+  for(const auto& l : lines)
+    for(const auto& p : l) {
+      const double d = std::abs(p.x() - 0.5);
+      if(d < tol) covered.insert(int(std::floor(p.y() * 100.)));
+      else beside += d < band;
+    }
+  return {double(covered.size()) / 100., beside};
+}
+
+TEST(Detect, LowAngleCreaseUnderMildNoiseIsFoundAndARoundedEdgeIsNot)
+{
+  // Fine grids (traced without refinement) under vertex noise of 0.1 grid steps: an 18° crease along x = 1/2,
+  // whose valley of z is too shallow for the ROI threshold ϵ alone, and a 60° bend rounded over a band 0.2 wide.
+  const double slope = std::tan(9. * M_PI / 180.), bend = 30. * M_PI / 180., half_width = 0.1;
+  const double radius = half_width / std::sin(bend);
+  auto crease = [&](double x) { return slope * std::abs(x - 0.5); };
+  auto rounded = [&](double x) {
+    const double u = std::abs(x - 0.5);
+    if(u <= half_width) return radius - std::sqrt(radius * radius - u * u);
+    return radius - std::sqrt(radius * radius - half_width * half_width) + (u - half_width) * std::tan(bend);
+  };
+  const Mesh a = test_meshes::to_mesh<Mesh>(test_meshes::profiled_grid(100, 0.25, crease, 0.1));
+  const Mesh b = test_meshes::to_mesh<Mesh>(test_meshes::profiled_grid(100, 0.25, rounded, 0.1));
+  const double tol = 0.02;
+  const Lines lines = detect(a);
+  EXPECT_EQ(detect(a, FL::parameters::roi_threshold(-1.)), lines); // negative: automatic, the default
+  const auto found = middle_line_cover(lines, tol, 0.3);
+  EXPECT_GE(found.first, 0.6);
+  EXPECT_LE(found.second, 10u);
+  const auto with_fixed_roi = middle_line_cover(detect(a, FL::parameters::roi_threshold(0.15)), tol, 0.3);
+  EXPECT_LE(with_fixed_roi.first, 0.2); // the user's threshold is not raised, and ϵ alone misses the crease
+  const auto on_bend = middle_line_cover(detect(b), half_width, half_width);
+  EXPECT_EQ(on_bend.first, 0.);
+}
+
 TEST(Detect, FandiskF1WithDefaults)
 {
   Mesh m;

@@ -615,13 +615,7 @@ TEST(ValleyLines, CellPairSearchFindsEveryNearPair)
 // or none, and a canyon z along the crease and along x = 0.2 on a flat half.
 Mesh folded_grid(double noise)
 {
-  const std::size_t n = 40;
-  test_meshes::Soup soup = test_meshes::jittered_grid(n, 0.25);
-  for(std::size_t j = 0; j <= n; ++j) soup.points[j * (n + 1) + n / 2][0] = 0.5; // the crease column
-  std::mt19937 rng(3);
-  std::normal_distribution<double> d(0., noise / double(n));
-  for(auto& p : soup.points) p[2] = -std::abs(p[0] - 0.5) + (noise > 0 ? d(rng) : 0.);
-  return test_meshes::to_mesh<Mesh>(soup);
+  return test_meshes::to_mesh<Mesh>(test_meshes::profiled_grid(40, 0.25, [](double x) { return -std::abs(x - 0.5); }, noise));
 }
 
 double median_dihedral_deg(const Mesh& m)
@@ -657,6 +651,22 @@ TEST(ValleyLines, ContrastFilterDropsFlatLinesOnNoisyMeshesOnly)
   EXPECT_GT(points_near_x(valley_lines(clean, d, on), 0.2, tol), 20u);
 }
 
+// A chain of vertex nodes of g, added to vg, through the vertices of `ordered` ((key, vertex) pairs) in order.
+std::vector<std::size_t> chain_of_vertices(const FL::internal::Discrete_geometry<Mesh>& g, FL::internal::Valley_graph& vg,
+                                           const std::vector<std::pair<double, std::size_t> >& ordered)
+{
+  std::vector<std::size_t> c;
+  for(const auto& yi : ordered) {
+    FL::internal::Valley_graph::Node n{};
+    n.point = g.input_points[yi.second];
+    n.support = {yi.second, 0, 0};
+    n.support_size = 1;
+    vg.nodes.push_back(n);
+    c.push_back(vg.nodes.size() - 1);
+  }
+  return c;
+}
+
 TEST(ValleyLines, ContrastIsThePercentileOfTheJumpsAlongTheLine)
 {
   using FL::internal::Vec3;
@@ -674,15 +684,7 @@ TEST(ValleyLines, ContrastIsThePercentileOfTheJumpsAlongTheLine)
   crease.insert(crease.end(), flat.begin(), flat.end());
   ASSERT_GT(crease.size(), 30u);
   FL::internal::Valley_graph vg;
-  std::vector<std::size_t> c;
-  for(const auto& yi : crease) {
-    FL::internal::Valley_graph::Node n{};
-    n.point = g.input_points[yi.second];
-    n.support = {yi.second, 0, 0};
-    n.support_size = 1;
-    vg.nodes.push_back(n);
-    c.push_back(vg.nodes.size() - 1);
-  }
+  const std::vector<std::size_t> c = chain_of_vertices(g, vg, crease);
   FL::internal::Disc_walk w;
   w.stamp.assign(g.number_of_vertices(), 0);
   w.normal = g.vertex_normals();
@@ -723,6 +725,48 @@ TEST(ValleyLines, ContrastIsThePercentileOfTheJumpsAlongTheLine)
   const std::size_t i = vg.nodes[c.front()].support[0];
   EXPECT_TRUE(std::isinf(FL::internal::normal_jump_radians(g, i, w.normal[i].cross(Vec3::UnitY()).normalized(), narrow, w)));
   EXPECT_TRUE(FL::internal::reaches_contrast(g, vg, c, narrow, 10., w));
+}
+
+// A chain of vertex nodes up the column x = 1/2 of a `profiled_grid()` mesh.
+std::vector<std::size_t> middle_column_chain(const FL::internal::Discrete_geometry<Mesh>& g, FL::internal::Valley_graph& vg)
+{
+  std::vector<std::pair<double, std::size_t> > column;
+  for(std::size_t i = 0; i < g.number_of_vertices(); ++i)
+    if(std::abs(g.input_points[i].x() - 0.5) < 1e-12) column.emplace_back(g.input_points[i].y(), i);
+  std::sort(column.begin(), column.end());
+  return chain_of_vertices(g, vg, column);
+}
+
+TEST(ValleyLines, ShallowLineTestTellsACreaseFromARoundedEdge)
+{
+  // An 18° crease along x = 1/2, and a 60° bend rounded over a band 0.2 wide (8 grid steps) around it,
+  // both under vertex noise of 0.1 grid steps.
+  const double slope = std::tan(9. * M_PI / 180.), bend = 30. * M_PI / 180., half_width = 0.1;
+  const double radius = half_width / std::sin(bend); // the arc whose tangents at ±half_width turn by ±30°
+  auto crease = [&](double x) { return slope * std::abs(x - 0.5); };
+  auto rounded = [&](double x) {
+    const double u = std::abs(x - 0.5);
+    if(u <= half_width) return radius - std::sqrt(radius * radius - u * u);
+    return radius - std::sqrt(radius * radius - half_width * half_width) + (u - half_width) * std::tan(bend);
+  };
+  for(double noise : {0., 0.1}) {
+    const Mesh a = test_meshes::to_mesh<Mesh>(test_meshes::profiled_grid(40, 0.25, crease, noise));
+    const Mesh b = test_meshes::to_mesh<Mesh>(test_meshes::profiled_grid(40, 0.25, rounded, noise));
+    auto concentrated = [](const Mesh& m) {
+      const FL::internal::Discrete_geometry<Mesh> g(m, get(CGAL::vertex_point, m));
+      FL::internal::Valley_graph vg;
+      const std::vector<std::size_t> c = middle_column_chain(g, vg);
+      EXPECT_EQ(c.size(), 41u);
+      FL::internal::Disc_walk w;
+      w.stamp.assign(g.number_of_vertices(), 0);
+      w.normal = g.vertex_normals();
+      const double h = g.mean_edge_length * g.scale;
+      return FL::internal::concentrates_jump(g, vg, c, FL::internal::Valley_tuning::shallow_line_disc_edges * h,
+                                             FL::internal::Valley_tuning::shallow_line_wide_disc_edges * h, w);
+    };
+    EXPECT_TRUE(concentrated(a)) << "crease, noise " << noise;
+    EXPECT_FALSE(concentrated(b)) << "rounded edge, noise " << noise;
+  }
 }
 
 namespace {

@@ -146,6 +146,19 @@ inline Soup jittered_grid(std::size_t n, double jitter, unsigned seed = 1)
   return s;
 }
 
+// `jittered_grid(n, jitter)` with the middle column of vertices at x = 1/2 (n even) and the height
+// height(x) plus Gaussian noise of deviation `noise` grid steps: a crease or bend along x = 1/2 under noise.
+template <class Height>
+Soup profiled_grid(std::size_t n, double jitter, const Height& height, double noise, unsigned seed = 3)
+{
+  Soup s = jittered_grid(n, jitter);
+  for(std::size_t j = 0; j <= n; ++j) s.points[j * (n + 1) + n / 2][0] = 0.5;
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> d(0., noise / double(n));
+  for(auto& p : s.points) p[2] = height(p[0]) + (noise > 0 ? d(rng) : 0.);
+  return s;
+}
+
 inline void reverse_orientation(Soup& s)
 {
   for(auto& t : s.triangles) std::swap(t[1], t[2]);

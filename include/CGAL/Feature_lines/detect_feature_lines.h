@@ -90,7 +90,12 @@ namespace Feature_lines {
  *   \cgalParamNBegin{roi_threshold, saliency_threshold, interpolation, snap_to_vertices, gap_bridging, spur_length}
  *     \cgalParamDescription{as in `extract_valley_lines()`; T(C) does not filter lines on input edges (see `sharp_edge_angle`);
  *     on refined input under mild noise (a median dihedral angle below 18°) the ROI threshold is multiplied by 4/3, as the
- *     refined run's factors make the valleys of z shallower (see the user manual, "Architecture")} \cgalParamNEnd
+ *     refined run's factors make the valleys of z shallower (see the user manual, "Architecture"). `roi_threshold`
+ *     not given or negative: automatic, 0.15, and where the contrast filter is on (by default with the normals measure)
+ *     on input traced without refinement under mild noise (8–18°) it is raised to 0.75 × the median of z where that is
+ *     larger, so that creases of 15–30° are found;
+ *     a line found only above 0.15 is kept if its normal jump is concentrated at it, as at a crease and not across a
+ *     rounded edge (user manual, "Architecture")} \cgalParamNEnd
  *   \cgalParamNBegin{vertex_point_map, geom_traits} \cgalParamDescription{as usual in \cgal} \cgalParamNEnd
  * \cgalNamedParamsEnd
  *

@@ -2,7 +2,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // The contrast filter: a line is kept where the normal jump across it stands out of the noise floor
-// of the mesh (its median dihedral angle).
+// of the mesh (its median dihedral angle), and, above a raised ROI threshold, where it is concentrated
+// at the line, as at a crease and not across a rounded edge.
 
 #ifndef CGAL_FEATURE_LINES_INTERNAL_CONTRAST_FILTER_H
 #define CGAL_FEATURE_LINES_INTERNAL_CONTRAST_FILTER_H
@@ -57,15 +58,11 @@ double normal_jump_radians(const Geometry& g, std::size_t i, const Vec3& across,
   return std::acos((std::max)(-1., (std::min)(1., side[0].normalized().dot(side[1].normalized()))));
 }
 
-// Whether chain c has a contrast of at least `min_radians`: the `contrast_percentile` of the normal jump
-// across it at its vertex nodes (a high quantile: the jump dips at the corners and ends of a true crease)
-// reaches it; true if no jump is measured. The jumps are measured in order along c until enough lie on
-// one side of `min_radians` to decide, so the answer is that of the percentile of all of them.
-template <class Geometry>
-bool reaches_contrast(const Geometry& g, const Valley_graph& vg, const std::vector<std::size_t>& c, double r,
-                      double min_radians, Disc_walk& w)
+// The vertex nodes of chain c, each with the unit direction across c there (tangent to the surface).
+inline std::vector<std::pair<std::size_t, Vec3> > directions_across(const Valley_graph& vg, const std::vector<std::size_t>& c,
+                                                                    const Disc_walk& w)
 {
-  std::vector<std::pair<std::size_t, Vec3> > measured; // (vertex, unit direction across c)
+  std::vector<std::pair<std::size_t, Vec3> > measured;
   for(std::size_t k = 0; k < c.size(); ++k) {
     const Valley_graph::Node& a = vg.nodes[c[k]];
     if(a.support_size != 1) continue;
@@ -74,6 +71,43 @@ bool reaches_contrast(const Geometry& g, const Valley_graph& vg, const std::vect
     const Vec3 across = w.normal[i].cross(tangent);
     if(across.squaredNorm() > 0.) measured.emplace_back(i, across.normalized());
   }
+  return measured;
+}
+
+inline double median_of(std::vector<double> v) // v not empty
+{
+  const auto middle = v.begin() + std::ptrdiff_t(v.size() / 2);
+  std::nth_element(v.begin(), middle, v.end());
+  return *middle;
+}
+
+// Whether chain c is a crease rather than a rounded edge (`Valley_tuning::shallow_line_min_concentration`):
+// the median along c of the normal jump across it with discs of radius `r_small` is at least that fraction
+// of the median with discs of radius r. True if no jump is measured with both.
+template <class Geometry>
+bool concentrates_jump(const Geometry& g, const Valley_graph& vg, const std::vector<std::size_t>& c, double r_small,
+                       double r, Disc_walk& w)
+{
+  std::vector<double> narrow, wide;
+  for(const auto& [i, across] : directions_across(vg, c, w)) {
+    const double a = normal_jump_radians(g, i, across, r_small, w), b = normal_jump_radians(g, i, across, r, w);
+    if(std::isfinite(a) && std::isfinite(b)) {
+      narrow.push_back(a);
+      wide.push_back(b);
+    }
+  }
+  return narrow.empty() || median_of(narrow) >= Valley_tuning::shallow_line_min_concentration * median_of(wide);
+}
+
+// Whether chain c has a contrast of at least `min_radians`: the `contrast_percentile` of the normal jump
+// across it at its vertex nodes (a high quantile: the jump dips at the corners and ends of a true crease)
+// reaches it; true if no jump is measured. The jumps are measured in order along c until enough lie on
+// one side of `min_radians` to decide, so the answer is that of the percentile of all of them.
+template <class Geometry>
+bool reaches_contrast(const Geometry& g, const Valley_graph& vg, const std::vector<std::size_t>& c, double r,
+                      double min_radians, Disc_walk& w)
+{
+  const std::vector<std::pair<std::size_t, Vec3> > measured = directions_across(vg, c, w);
   const std::size_t n = measured.size();
   if(n == 0) return true;
   // The percentile is the q-th smallest jump (from 0): it reaches the minimum iff at most q jumps are below.
@@ -100,7 +134,8 @@ double min_contrast_radians(const Geometry& g, double contrast_threshold, double
   return (std::min)(Valley_tuning::max_contrast_degrees * CGAL_PI / 180., contrast_threshold * floor_radians);
 }
 
-// Whether a chain of `vg` passes the contrast filter; every chain does where the minimum is 0.
+// Whether a chain of `vg` passes the contrast filter (every chain does where the minimum is 0) and, if its
+// median z is at least `shallow_z`, the shallow-line test (`concentrates_jump()`; none where it is infinite).
 // `h`: the mean edge length in g.point() units.
 template <class Geometry>
 struct Contrast_filter
@@ -108,20 +143,33 @@ struct Contrast_filter
   const Geometry& g;
   const Valley_graph& vg;
   double min_radians;
-  double radius; // of the discs, in g.point() units
+  double radius, small_radius, wide_radius; // of the discs, in g.point() units
+  double shallow_z;
   mutable Disc_walk walk;
 
-  Contrast_filter(const Geometry& g, const Valley_graph& vg, double min_radians, double h)
-    : g(g), vg(vg), min_radians(min_radians), radius(Valley_tuning::contrast_radius_edges * h)
+  Contrast_filter(const Geometry& g, const Valley_graph& vg, double min_radians, double h,
+                  double shallow_z = std::numeric_limits<double>::infinity())
+    : g(g), vg(vg), min_radians(min_radians), radius(Valley_tuning::contrast_radius_edges * h),
+      small_radius(Valley_tuning::shallow_line_disc_edges * h),
+      wide_radius(Valley_tuning::shallow_line_wide_disc_edges * h), shallow_z(shallow_z)
   {
-    if(min_radians > 0) {
+    if(min_radians > 0 || std::isfinite(shallow_z)) {
       walk.stamp.assign(g.number_of_vertices(), 0);
       walk.normal = g.vertex_normals();
     }
   }
   bool operator()(const std::vector<std::size_t>& c) const
   {
-    return min_radians <= 0 || reaches_contrast(g, vg, c, radius, min_radians, walk);
+    if(min_radians > 0 && !reaches_contrast(g, vg, c, radius, min_radians, walk)) return false;
+    return !(std::isfinite(shallow_z) && shallow(c)) || concentrates_jump(g, vg, c, small_radius, wide_radius, walk);
+  }
+
+private:
+  bool shallow(const std::vector<std::size_t>& c) const
+  {
+    std::vector<double> z;
+    for(std::size_t n : c) z.push_back(vg.nodes[n].z);
+    return !z.empty() && median_of(z) >= shallow_z;
   }
 };
 

@@ -35,6 +35,7 @@ struct Pipeline_settings
   Valley_options valley;
   Canyon_parameters canyon;
   Analysis_request request;        // refinement, sharp_edge_angle
+  bool automatic_roi = true;       // roi_threshold not given (or negative): ϵ = 0.15, raised by regime
   bool verbose = false;
 };
 
@@ -49,6 +50,8 @@ Pipeline_settings pipeline_settings(const NP& np)
   constexpr bool user_measure = !parameters::is_default_parameter<NP, internal_np::vertex_measure_map_t>::value;
   const bool normals = !user_measure && choose_parameter(get_parameter(np, internal_np::measure), Measure::NORMALS) == Measure::NORMALS;
   s.valley = valley_options_from_parameters(np, normals ? default_contrast_threshold : 0.);
+  s.automatic_roi = parameters::is_default_parameter<NP, internal_np::roi_threshold_t>::value || s.valley.roi_threshold < 0;
+  if(s.automatic_roi) s.valley.roi_threshold = Valley_options().roi_threshold;
   check_valley_options(s.valley, "detect_feature_lines");
   s.canyon = canyon_parameters(np);
   // Checked here as well as where they are read: clean coarse input may need no canyon solve.
@@ -151,6 +154,8 @@ std::vector<std::vector<Vec3> > regime_lines(const Surface& surface, const Input
   if(!a.on_input_edges()) {
     Valley_options valley = s.valley;
     valley.roi_threshold *= a.roi_factor;
+    if(s.automatic_roi && valley.contrast_threshold > 0) // the normals measure: the noise floor is known
+      valley.roi_median_fraction = roi_median_fraction(a, valley.noise_floor_radians);
     lines = extract_valley_polylines(surface.geometry(), z, valley);
   }
   t.lines = Pipeline_timings::since(start);

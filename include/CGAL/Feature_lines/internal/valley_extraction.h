@@ -30,8 +30,10 @@
 #include <CGAL/Feature_lines/internal/valley_tracing.h>
 #include <CGAL/Feature_lines/internal/valley_tuning.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -55,6 +57,9 @@ struct Valley_options
   // detect_feature_lines with Measure::NORMALS.
   double contrast_threshold = 0.;
   double noise_floor_radians = -1.; // that median; < 0: of the mesh the lines are traced on
+  // The ROI threshold is raised to this fraction of the median of z where that is larger (0: never), and
+  // the lines whose median z is at least `roi_threshold` must pass the shallow-line test (contrast_filter.h).
+  double roi_median_fraction = 0.;
 };
 
 // Default of `contrast_threshold` in detect_feature_lines with the normals measure (benchmark/README.md,
@@ -73,6 +78,15 @@ inline void check_valley_options(const Valley_options& o, const char* function)
   check(o.gap_bridging, "gap_bridging");
   check(o.spur_length, "spur_length");
   check(o.contrast_threshold, "contrast_threshold");
+  check(o.roi_median_fraction, "roi_median_fraction");
+}
+
+/// The threshold of the ROI z < ϵ: `o.roi_threshold`, or `o.roi_median_fraction` times the median of z where
+/// that is larger.
+inline double raised_roi_threshold(const std::vector<double>& z, const Valley_options& o)
+{
+  if(!(o.roi_median_fraction > 0) || z.empty()) return o.roi_threshold;
+  return (std::max)(o.roi_threshold, o.roi_median_fraction * median_of(z));
 }
 
 // The chains of vg with T(C) >= `saliency_threshold` that `keep` accepts, without the short lines beside
@@ -129,7 +143,8 @@ std::vector<std::vector<Vec3> > extract_valley_polylines(const Basic_surface_geo
   const double h_fit = g.mean_edge_length * g.scale; // the same length in g.point() units
   if(g.faces.empty() || !(h > 0)) return {};
 
-  Valley_roi t = valley_roi(g, z, o.roi_threshold);
+  const double roi = raised_roi_threshold(z, o);
+  Valley_roi t = valley_roi(g, z, roi);
   fit_valley_frames(g, t, z, h_fit);
 
   Valley_graph vg;
@@ -144,7 +159,8 @@ std::vector<std::vector<Vec3> > extract_valley_polylines(const Basic_surface_geo
   contract_short_links(vg, o.spur_length, h);
 
   const Contrast_filter<Basic_surface_geometry<T> > contrast(
-      g, vg, min_contrast_radians(g, o.contrast_threshold, o.noise_floor_radians), h_fit);
+      g, vg, min_contrast_radians(g, o.contrast_threshold, o.noise_floor_radians), h_fit,
+      roi > o.roi_threshold ? o.roi_threshold : std::numeric_limits<double>::infinity());
   return filtered_polylines(vg, o.saliency_threshold, o.gap_bridging, h, contrast, o.spur_length > 0, saliency_out);
 }
 

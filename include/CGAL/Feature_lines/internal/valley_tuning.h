@@ -82,6 +82,17 @@ struct Valley_tuning
   // Regime rule: the filter acts only where the noise floor (median dihedral angle) reaches this;
   // below it the mesh is clean and its weak lines are real.
   static constexpr double contrast_noise_floor_degrees = 10.;
+
+  // ---- shallow lines, contrast_filter.h
+  // Where the ROI threshold is raised above ϵ (`Valley_options::roi_median_fraction`), a line whose median
+  // z is at least ϵ must be a crease, not a rounded edge: the normal jump across it with discs of the first
+  // radius is at least `shallow_line_min_concentration` of the jump with discs of the second (medians along
+  // the line). A crease turns the normal at the line, so both discs see all of its jump; a fillet wider
+  // than the discs turns it across its width, and the narrower discs see about half as much. Discs of 3
+  // edges and more average the noise of σ = .15 mean edges out (1.5 did not: fillets passed).
+  static constexpr double shallow_line_disc_edges = 3.;
+  static constexpr double shallow_line_wide_disc_edges = 6.;
+  static constexpr double shallow_line_min_concentration = 0.9;
 };
 
 } // namespace internal
