@@ -351,14 +351,9 @@ TEST(Detect, LowAngleCreaseUnderMildNoiseIsFoundAndARoundedEdgeIsNot)
 {
   // Fine grids (traced without refinement) under vertex noise of 0.1 grid steps: an 18° crease along x = 1/2,
   // whose valley of z is too shallow for the ROI threshold ϵ alone, and a 60° bend rounded over a band 0.2 wide.
-  const double slope = std::tan(9. * M_PI / 180.), bend = 30. * M_PI / 180., half_width = 0.1;
-  const double radius = half_width / std::sin(bend);
-  auto crease = [&](double x) { return slope * std::abs(x - 0.5); };
-  auto rounded = [&](double x) {
-    const double u = std::abs(x - 0.5);
-    if(u <= half_width) return radius - std::sqrt(radius * radius - u * u);
-    return radius - std::sqrt(radius * radius - half_width * half_width) + (u - half_width) * std::tan(bend);
-  };
+  const double half_width = 0.1;
+  auto crease = [](double x) { return test_meshes::crease_height(x, 18.); };
+  auto rounded = [&](double x) { return test_meshes::rounded_bend_height(x, 60., half_width); };
   const Mesh a = test_meshes::to_mesh<Mesh>(test_meshes::profiled_grid(100, 0.25, crease, 0.1));
   const Mesh b = test_meshes::to_mesh<Mesh>(test_meshes::profiled_grid(100, 0.25, rounded, 0.1));
   const double tol = 0.02;

@@ -741,14 +741,8 @@ TEST(ValleyLines, ShallowLineTestTellsACreaseFromARoundedEdge)
 {
   // An 18° crease along x = 1/2, and a 60° bend rounded over a band 0.2 wide (8 grid steps) around it,
   // both under vertex noise of 0.1 grid steps.
-  const double slope = std::tan(9. * M_PI / 180.), bend = 30. * M_PI / 180., half_width = 0.1;
-  const double radius = half_width / std::sin(bend); // the arc whose tangents at ±half_width turn by ±30°
-  auto crease = [&](double x) { return slope * std::abs(x - 0.5); };
-  auto rounded = [&](double x) {
-    const double u = std::abs(x - 0.5);
-    if(u <= half_width) return radius - std::sqrt(radius * radius - u * u);
-    return radius - std::sqrt(radius * radius - half_width * half_width) + (u - half_width) * std::tan(bend);
-  };
+  auto crease = [](double x) { return test_meshes::crease_height(x, 18.); };
+  auto rounded = [](double x) { return test_meshes::rounded_bend_height(x, 60., 0.1); };
   for(double noise : {0., 0.1}) {
     const Mesh a = test_meshes::to_mesh<Mesh>(test_meshes::profiled_grid(40, 0.25, crease, noise));
     const Mesh b = test_meshes::to_mesh<Mesh>(test_meshes::profiled_grid(40, 0.25, rounded, noise));

@@ -159,6 +159,16 @@ Soup profiled_grid(std::size_t n, double jitter, const Height& height, double no
   return s;
 }
 
+// Heights for `profiled_grid()`: a crease along x = 1/2 that turns the normal by `degrees`, and a bend of
+// `degrees` rounded by a circular arc over |x - 1/2| <= `half_width` (its tangents there turn by ±degrees/2).
+inline double crease_height(double x, double degrees) { return std::tan(degrees * M_PI / 360.) * std::abs(x - 0.5); }
+inline double rounded_bend_height(double x, double degrees, double half_width)
+{
+  const double half_turn = degrees * M_PI / 360., radius = half_width / std::sin(half_turn), u = std::abs(x - 0.5);
+  if(u <= half_width) return radius - std::sqrt(radius * radius - u * u);
+  return radius - std::sqrt(radius * radius - half_width * half_width) + (u - half_width) * std::tan(half_turn);
+}
+
 inline void reverse_orientation(Soup& s)
 {
   for(auto& t : s.triangles) std::swap(t[1], t[2]);
