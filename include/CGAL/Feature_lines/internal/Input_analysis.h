@@ -73,7 +73,7 @@ struct Regime_thresholds
   // the median of z, so that the shallow valleys of creases of 15–30° (z about .2–.6 where the median is
   // about .9) enter it; the lines found only there must pass the shallow-line test, which tells them from
   // rounded edges (Valley_tuning). Smooth clean meshes are left out: their ROI would grow over their curved
-  // parts (at 603K vertices, 0.3 s more).
+  // parts, to no line.
   double fine_roi_median_fraction = 0.75;
   // Refined input under heavy noise (a noise floor of at least `heavy_noise_floor_degrees`) that is
   // subdivided once has β multiplied by `heavy_noise_refined_beta_factor` instead: z then opens its

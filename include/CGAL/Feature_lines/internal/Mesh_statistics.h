@@ -10,6 +10,7 @@
 
 #include <CGAL/Feature_lines/internal/Discrete_geometry.h>
 #include <CGAL/Feature_lines/internal/dihedral_angles.h>
+#include <CGAL/Feature_lines/internal/order_statistics.h>
 
 #include <algorithm>
 #include <cmath>
@@ -109,7 +110,7 @@ public:
     if(!quality_quartile_) {
       std::vector<double> q(g_.faces.size());
       for(std::size_t f = 0; f < q.size(); ++f) q[f] = face_quality(g_, f);
-      quality_quartile_ = q.empty() ? 1. : nth(q, q.size() / 4);
+      quality_quartile_ = q.empty() ? 1. : kth_smallest(q, q.size() / 4);
     }
     return *quality_quartile_;
   }
@@ -123,7 +124,7 @@ public:
       for_each_interior_edge(g_, [&](std::size_t i, std::size_t j, const std::size_t (&face)[2]) {
         folds.push_back(edge_fold(g_, i, j, face));
       });
-      median_fold_ = folds.empty() ? 0. : nth(folds, folds.size() / 2);
+      median_fold_ = median_in_place(folds);
     }
     return *median_fold_;
   }
@@ -137,18 +138,12 @@ public:
       lengths.reserve(3 * g_.faces.size());
       for(const auto& t : g_.faces)
         for(int c = 0; c < 3; ++c) lengths.push_back((g_.input_points[t[c]] - g_.input_points[t[(c + 1) % 3]]).stableNorm());
-      median_edge_ = lengths.empty() ? 0. : nth(lengths, lengths.size() / 2);
+      median_edge_ = median_in_place(lengths);
     }
     return *median_edge_;
   }
 
 private:
-  static double nth(std::vector<double>& v, std::size_t k)
-  {
-    std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(k), v.end());
-    return v[k];
-  }
-
   const Geometry& g_;
   mutable std::optional<double> median_angle_, quality_quartile_, median_fold_, median_edge_;
   mutable std::optional<std::vector<double> > angles_;

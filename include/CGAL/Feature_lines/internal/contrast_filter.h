@@ -10,6 +10,7 @@
 
 #include <CGAL/Feature_lines/internal/Discrete_geometry.h>
 #include <CGAL/Feature_lines/internal/dihedral_angles.h>
+#include <CGAL/Feature_lines/internal/order_statistics.h>
 #include <CGAL/Feature_lines/internal/valley_graph.h>
 #include <CGAL/Feature_lines/internal/valley_roi.h>
 #include <CGAL/Feature_lines/internal/valley_tuning.h>
@@ -17,6 +18,7 @@
 #include <CGAL/number_type_config.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <limits>
@@ -27,7 +29,7 @@ namespace CGAL {
 namespace Feature_lines {
 namespace internal {
 
-// The work space of normal_jump_radians, kept from one disc to the next.
+// The work space of normal_jumps_radians, kept from one disc to the next.
 struct Disc_walk
 {
   std::vector<std::size_t> stamp, front;
@@ -35,27 +37,43 @@ struct Disc_walk
   std::vector<Vec3> normal; // the vertex normals, computed once: the discs overlap
 };
 
-// Angle in radians between the mean normals (weighted by vertex area) of the vertices within distance
-// r of vertex i on either side of the plane through i normal to the tangent `across` (vertices closer
-// than `contrast_band_fraction` × r to it are left out). Averaging over a disc, not one edge, keeps the
-// slivers of CAD meshes, whose normals noise flips, from counting. Infinite if a side is empty: the
-// faces around i are wider than the disc (the coarse parts of a graded mesh), and what cannot be
-// measured does not count against a line.
-template <class Geometry>
-double normal_jump_radians(const Geometry& g, std::size_t i, const Vec3& across, double r, Disc_walk& w)
+// Angles in radians between the mean normals (weighted by vertex area) of the vertices within distance
+// radii[k] of vertex i on either side of the plane through i normal to the tangent `across` (vertices
+// closer than `contrast_band_fraction` × radii[k] to it are left out), one walk over the disc of the
+// largest radius. Averaging over a disc, not one edge, keeps the slivers of CAD meshes, whose normals
+// noise flips, from counting. Infinite where a side is empty: the faces around i are wider than the
+// disc (the coarse parts of a graded mesh), and what cannot be measured does not count against a line.
+template <class Geometry, std::size_t N>
+std::array<double, N> normal_jumps_radians(const Geometry& g, std::size_t i, const Vec3& across,
+                                           const std::array<double, N>& radii, Disc_walk& w)
 {
-  Vec3 side[2] = {Vec3::Zero(), Vec3::Zero()};
+  const double r_max = *std::max_element(radii.begin(), radii.end());
+  std::array<std::array<Vec3, 2>, N> side;
+  for(auto& s : side) s.fill(Vec3::Zero());
   w.front.assign(1, i);
   w.stamp[i] = ++w.tag;
   for(std::size_t k = 0; k < w.front.size(); ++k) {
     const std::size_t v = w.front[k];
-    const double s = (g.point(v) - g.point(i)).dot(across);
-    if(std::abs(s) > r * Valley_tuning::contrast_band_fraction) side[s > 0] += g.ring_area[v] * w.normal[v];
+    const double s = (g.point(v) - g.point(i)).dot(across), d2 = (g.point(v) - g.point(i)).squaredNorm();
+    for(std::size_t d = 0; d < N; ++d)
+      if(d2 <= radii[d] * radii[d] && std::abs(s) > radii[d] * Valley_tuning::contrast_band_fraction)
+        side[d][s > 0] += g.ring_area[v] * w.normal[v];
     for(int j : stiffness_column(g, v)) // the 1-ring of v, and v itself, stamped already
-      if(w.stamp[j] != w.tag && (g.point(j) - g.point(i)).squaredNorm() <= r * r) { w.stamp[j] = w.tag; w.front.push_back(std::size_t(j)); }
+      if(w.stamp[j] != w.tag && (g.point(j) - g.point(i)).squaredNorm() <= r_max * r_max) { w.stamp[j] = w.tag; w.front.push_back(std::size_t(j)); }
   }
-  if(side[0].squaredNorm() == 0. || side[1].squaredNorm() == 0.) return std::numeric_limits<double>::infinity();
-  return std::acos((std::max)(-1., (std::min)(1., side[0].normalized().dot(side[1].normalized()))));
+  std::array<double, N> jump;
+  for(std::size_t d = 0; d < N; ++d)
+    jump[d] = side[d][0].squaredNorm() == 0. || side[d][1].squaredNorm() == 0.
+                  ? std::numeric_limits<double>::infinity()
+                  : std::acos((std::max)(-1., (std::min)(1., side[d][0].normalized().dot(side[d][1].normalized()))));
+  return jump;
+}
+
+// normal_jumps_radians for the one radius r.
+template <class Geometry>
+double normal_jump_radians(const Geometry& g, std::size_t i, const Vec3& across, double r, Disc_walk& w)
+{
+  return normal_jumps_radians<Geometry, 1>(g, i, across, {r}, w)[0];
 }
 
 // The vertex nodes of chain c, each with the unit direction across c there (tangent to the surface).
@@ -74,13 +92,6 @@ inline std::vector<std::pair<std::size_t, Vec3> > directions_across(const Valley
   return measured;
 }
 
-inline double median_of(std::vector<double> v) // v not empty
-{
-  const auto middle = v.begin() + std::ptrdiff_t(v.size() / 2);
-  std::nth_element(v.begin(), middle, v.end());
-  return *middle;
-}
-
 // Whether chain c is a crease rather than a rounded edge (`Valley_tuning::shallow_line_min_concentration`):
 // the median along c of the normal jump across it with discs of radius `r_small` is at least that fraction
 // of the median with discs of radius r. True if no jump is measured with both.
@@ -90,13 +101,13 @@ bool concentrates_jump(const Geometry& g, const Valley_graph& vg, const std::vec
 {
   std::vector<double> narrow, wide;
   for(const auto& [i, across] : directions_across(vg, c, w)) {
-    const double a = normal_jump_radians(g, i, across, r_small, w), b = normal_jump_radians(g, i, across, r, w);
+    const auto [a, b] = normal_jumps_radians<Geometry, 2>(g, i, across, {r_small, r}, w);
     if(std::isfinite(a) && std::isfinite(b)) {
       narrow.push_back(a);
       wide.push_back(b);
     }
   }
-  return narrow.empty() || median_of(narrow) >= Valley_tuning::shallow_line_min_concentration * median_of(wide);
+  return narrow.empty() || median_in_place(narrow) >= Valley_tuning::shallow_line_min_concentration * median_in_place(wide);
 }
 
 // Whether chain c has a contrast of at least `min_radians`: the `contrast_percentile` of the normal jump
@@ -169,7 +180,7 @@ private:
   {
     std::vector<double> z;
     for(std::size_t n : c) z.push_back(vg.nodes[n].z);
-    return !z.empty() && median_of(z) >= shallow_z;
+    return median_in_place(z, -std::numeric_limits<double>::infinity()) >= shallow_z;
   }
 };
 

@@ -7,6 +7,7 @@
 #define CGAL_FEATURE_LINES_INTERNAL_MEASURES_H
 
 #include <CGAL/Feature_lines/internal/Discrete_geometry.h>
+#include <CGAL/Feature_lines/internal/order_statistics.h>
 
 #include <algorithm>
 #include <cmath>
@@ -133,12 +134,7 @@ std::vector<double> front_facing_ramp(const Geometry& g, std::vector<double> a)
       const double x = a[f[k]], y = a[f[(k + 1) % 3]];
       if((x > 0) != (y > 0)) crossing_steps.push_back(std::abs(x - y));
     }
-  double w = 0.;
-  if(!crossing_steps.empty()) {
-    auto median = crossing_steps.begin() + std::ptrdiff_t(crossing_steps.size() / 2);
-    std::nth_element(crossing_steps.begin(), median, crossing_steps.end());
-    w = 0.5 * *median;
-  }
+  const double w = 0.5 * median_in_place(crossing_steps);
   for(double& x : a) x = w > 0 ? std::clamp(0.5 + x / (2. * w), 0., 1.) : (x > 0 ? 1. : 0.);
   return a;
 }

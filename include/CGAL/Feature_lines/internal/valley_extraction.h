@@ -22,6 +22,7 @@
 #include <CGAL/Feature_lines/internal/corner_split.h>
 #include <CGAL/Feature_lines/internal/dihedral_angles.h>
 #include <CGAL/Feature_lines/internal/gap_join.h>
+#include <CGAL/Feature_lines/internal/order_statistics.h>
 #include <CGAL/Feature_lines/internal/redundant_lines.h>
 #include <CGAL/Feature_lines/internal/valley_fit.h>
 #include <CGAL/Feature_lines/internal/valley_graph.h>
@@ -86,7 +87,8 @@ inline void check_valley_options(const Valley_options& o, const char* function)
 inline double raised_roi_threshold(const std::vector<double>& z, const Valley_options& o)
 {
   if(!(o.roi_median_fraction > 0) || z.empty()) return o.roi_threshold;
-  return (std::max)(o.roi_threshold, o.roi_median_fraction * median_of(z));
+  std::vector<double> sample = z;
+  return (std::max)(o.roi_threshold, o.roi_median_fraction * median_in_place(sample));
 }
 
 // The chains of vg with T(C) >= `saliency_threshold` that `keep` accepts, without the short lines beside

@@ -89,7 +89,7 @@ struct Valley_tuning
   // radius is at least `shallow_line_min_concentration` of the jump with discs of the second (medians along
   // the line). A crease turns the normal at the line, so both discs see all of its jump; a fillet wider
   // than the discs turns it across its width, and the narrower discs see about half as much. Discs of 3
-  // edges and more average the noise of σ = .15 mean edges out (1.5 did not: fillets passed).
+  // edges and more average the noise of σ = .15 mean edges out.
   static constexpr double shallow_line_disc_edges = 3.;
   static constexpr double shallow_line_wide_disc_edges = 6.;
   static constexpr double shallow_line_min_concentration = 0.9;
