@@ -727,6 +727,43 @@ TEST(ValleyLines, ContrastIsThePercentileOfTheJumpsAlongTheLine)
   EXPECT_TRUE(FL::internal::reaches_contrast(g, vg, c, narrow, 10., w));
 }
 
+// The unit of the contrast filter is the surface's own jump: 0 on a plane; on a sphere of radius R the
+// angle between the mean normals of two half-discs, 2 atan(x / R) for the centroid distance x of a
+// half-disc of radius r without its band; under noise, far below the median dihedral angle (the discs
+// average the noise out) and growing with it. The filter's minimum is k x `contrast_surface_jumps` times it,
+// at most 45°, and k times the noise floor where no disc can be measured.
+TEST(ValleyLines, ContrastUnitIsTheSurfacesOwnJump)
+{
+  using FL::internal::surface_normal_jump;
+  const auto radius = [](const FL::internal::Discrete_geometry<Mesh>& g) {
+    return FL::internal::Valley_tuning::contrast_radius_edges * g.mean_edge_length * g.scale;
+  };
+  const Mesh plane = folded_grid(0.), mild = folded_grid(0.1), noisy = folded_grid(0.25);
+  const FL::internal::Discrete_geometry<Mesh> gp(plane, get(CGAL::vertex_point, plane)),
+      gm(mild, get(CGAL::vertex_point, mild)), gn(noisy, get(CGAL::vertex_point, noisy));
+  EXPECT_LT(surface_normal_jump(gp, radius(gp)), 1e-9); // the crease is one column of 40: not the median
+  const double jm = surface_normal_jump(gm, radius(gm)), jn = surface_normal_jump(gn, radius(gn));
+  EXPECT_GT(jm, 0.);
+  EXPECT_GT(jn, 1.5 * jm);
+  EXPECT_LT(jn, 0.5 * FL::internal::median_dihedral_angle(gn));
+
+  const Mesh sphere = test_meshes::to_mesh<Mesh>(test_meshes::icosphere(5));
+  const FL::internal::Discrete_geometry<Mesh> gs(sphere, get(CGAL::vertex_point, sphere));
+  const double r = radius(gs), b = FL::internal::Valley_tuning::contrast_band_fraction * r, R = gs.scale;
+  const double area = r * r * (M_PI / 2 - std::asin(b / r)) - b * std::sqrt(r * r - b * b);
+  const double x = 2. / 3. * std::pow(r * r - b * b, 1.5) / area;
+  EXPECT_NEAR(surface_normal_jump(gs, r), 2. * std::atan(x / R), 0.02 * 2. * std::atan(x / R));
+
+  const double floor = FL::internal::median_dihedral_angle(gn), degree = M_PI / 180.;
+  const double units = FL::internal::Valley_tuning::contrast_surface_jumps;
+  EXPECT_NEAR(FL::internal::min_contrast_radians(gn, 1., floor, radius(gn)), (std::min)(45. * degree, units * jn), 1e-12);
+  EXPECT_NEAR(FL::internal::min_contrast_radians(gn, 2., floor, radius(gn)), (std::min)(45. * degree, 2. * units * jn), 1e-12);
+  const double narrow = 1e-3 * radius(gn); // no vertex on either side: nothing measured
+  EXPECT_EQ(surface_normal_jump(gn, narrow), 0.);
+  EXPECT_NEAR(FL::internal::min_contrast_radians(gn, 1., floor, narrow), (std::min)(45. * degree, floor), 1e-12);
+  EXPECT_EQ(FL::internal::min_contrast_radians(gp, 1., FL::internal::median_dihedral_angle(gp), radius(gp)), 0.); // clean
+}
+
 // A chain of vertex nodes up the column x = 1/2 of a `profiled_grid()` mesh.
 std::vector<std::size_t> middle_column_chain(const FL::internal::Discrete_geometry<Mesh>& g, FL::internal::Valley_graph& vg)
 {

@@ -73,8 +73,8 @@ namespace Feature_lines {
  *     that bend alone (no edge beside them bending alike, as the strips of a tessellated fillet do); else 30°. T(C)
  *     does not filter lines on input edges. 0 traces valley lines on all meshes.}
  *     \cgalParamType{double at most 180} \cgalParamDefault{automatic (-1) with `Measure::NORMALS`, 0 otherwise} \cgalParamNEnd
- *   \cgalParamNBegin{contrast_threshold} \cgalParamDescription{as in `extract_valley_lines()`; the noise floor is that of
- *     the input mesh} \cgalParamDefault{1 with `Measure::NORMALS` (on noisy coarse CAD meshes it drops lines along noisy
+ *   \cgalParamNBegin{contrast_threshold} \cgalParamDescription{as in `extract_valley_lines()`; the noise floor that turns
+ *     it on is that of the input mesh, the surface's own jump that of the mesh the lines are traced on} \cgalParamDefault{1 with `Measure::NORMALS` (on noisy coarse CAD meshes it drops lines along noisy
  *     edges; on the quality benchmark it leaves the clean rows as they are), 0 otherwise} \cgalParamNEnd
  *   \cgalParamNBegin{vertex_canyon_map} \cgalParamDescription{receives z (computed for it on clean coarse meshes,
  *     whose lines do not read it)} \cgalParamType{a `WritablePropertyMap` to a floating-point type}

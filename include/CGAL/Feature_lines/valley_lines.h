@@ -75,9 +75,11 @@ Valley_options valley_options_from_parameters(const NP& np, double default_contr
  * \f$T(C) = \sum_i |v_{i+1}-v_i| / (1 + (z_i + z_{i+1})/2)\f$ below `saliency_threshold` are dropped,
  * and with `contrast_threshold` k > 0 so are lines whose normal jump (the 75th percentile along the line
  * of the angle between the mean vertex normals on either side, within 4 mean edge lengths; a point whose
- * faces are wider than that, with no vertex on a side, counts as reaching it) is below min(45°, k × the
- * median dihedral angle of the mesh's edges), when that median, the noise floor, is at least 10° (on a
- * clean mesh there is no filter). With `spur_length` > 0, lines of at most 20 mean edge lengths whose
+ * faces are wider than that, with no vertex on a side, counts as reaching it) is below min(45°, 4k × the
+ * surface's own jump: the median of that angle across one edge at about 3000 vertices spread over the
+ * mesh, which holds the noise the discs leave and the curvature within them; k × the median dihedral angle
+ * where no disc can be measured), when the median dihedral angle of the mesh's edges, the noise floor, is
+ * at least 10° (on a clean mesh there is no filter). With `spur_length` > 0, lines of at most 20 mean edge lengths whose
  * every point lies within 2 of another line are dropped as well, shortest first (under noise, short
  * branches and small loops beside the line of a crease cut it at their junctions), and the lines they
  * touched continue through those junctions. The paper's literal procedure is

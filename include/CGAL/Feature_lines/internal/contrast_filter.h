@@ -132,17 +132,45 @@ bool reaches_contrast(const Geometry& g, const Valley_graph& vg, const std::vect
   return true; // not reached: the last jump decides
 }
 
-// The least normal jump a line needs to be kept, in radians: k = `contrast_threshold` times the noise
-// floor, at most `max_contrast_degrees` (a crease that sharp is kept whatever the noise); 0, no filter,
-// where k is 0 or the floor is below `contrast_noise_floor_degrees` (a clean mesh: its weak lines are
-// real). `noise_floor_radians` < 0: the median dihedral angle of g.
+// The surface's own contrast in radians (`Valley_tuning::contrast_surface_jumps`): the median of the normal
+// jump of discs of radius r across the first edge of every k-th vertex, k such that about
+// `contrast_surface_samples` vertices are measured; 0 if no jump can be measured.
 template <class Geometry>
-double min_contrast_radians(const Geometry& g, double contrast_threshold, double noise_floor_radians)
+double surface_normal_jump(const Geometry& g, double r)
+{
+  Disc_walk w;
+  w.stamp.assign(g.number_of_vertices(), 0);
+  w.normal = g.vertex_normals();
+  const std::size_t n = g.number_of_vertices(), step = (std::max)(std::size_t(1), n / Valley_tuning::contrast_surface_samples);
+  std::vector<double> jumps;
+  for(std::size_t i = 0; i < n; i += step)
+    for(int j : stiffness_column(g, i)) {
+      if(std::size_t(j) == i) continue;
+      const Vec3 across = w.normal[i].cross(g.point(std::size_t(j)) - g.point(i));
+      if(across.squaredNorm() > 0.) {
+        const double jump = normal_jump_radians(g, i, across.normalized(), r, w);
+        if(std::isfinite(jump)) jumps.push_back(jump);
+      }
+      break;
+    }
+  return median_in_place(jumps);
+}
+
+// The least normal jump a line needs to be kept, in radians: k = `contrast_threshold` times
+// `contrast_surface_jumps` times the surface's own contrast with discs of radius r (k times the noise
+// floor where that cannot be measured), at most `max_contrast_degrees` (a crease that sharp is kept
+// whatever the noise); 0, no filter, where k is 0 or the noise floor is below
+// `contrast_noise_floor_degrees` (a clean mesh: its weak lines are real). `noise_floor_radians` < 0:
+// the median dihedral angle of g.
+template <class Geometry>
+double min_contrast_radians(const Geometry& g, double contrast_threshold, double noise_floor_radians, double r)
 {
   if(!(contrast_threshold > 0)) return 0.;
   const double floor_radians = noise_floor_radians >= 0 ? noise_floor_radians : median_dihedral_angle(g);
   if(!(floor_radians >= Valley_tuning::contrast_noise_floor_degrees * CGAL_PI / 180.)) return 0.;
-  return (std::min)(Valley_tuning::max_contrast_degrees * CGAL_PI / 180., contrast_threshold * floor_radians);
+  const double surface = surface_normal_jump(g, r);
+  const double unit = surface > 0 ? Valley_tuning::contrast_surface_jumps * surface : floor_radians;
+  return (std::min)(Valley_tuning::max_contrast_degrees * CGAL_PI / 180., contrast_threshold * unit);
 }
 
 // Whether a chain of `vg` passes the contrast filter (every chain does where the minimum is 0) and, if its
