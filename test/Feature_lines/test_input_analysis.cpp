@@ -374,6 +374,26 @@ TEST(InputAnalysis, MildNoiseOnAUniformMeshNearTheTargetIsNotRefined)
   EXPECT_EQ(c.statistics.refinement_levels, 1) << c;
 }
 
+// The ROI of unrefined (FINE) input is raised where its noise floor is in [clean_noise_floor_degrees,
+// fine_roi_max_noise_floor_degrees): not on clean meshes, nor under heavy noise, nor on refined input, nor
+// where the floor is not measured (-1: the contrast filter is off).
+TEST(InputAnalysis, RoiIsRaisedOnFineInputBetweenTheCleanAndTheHeavyNoiseFloors)
+{
+  const I::Regime_thresholds th;
+  const double degree = CGAL_PI / 180., lo = th.clean_noise_floor_degrees, hi = th.fine_roi_max_noise_floor_degrees;
+  ASSERT_LT(lo, hi);
+  I::Input_analysis fine, refined;
+  refined.regime = I::Regime::REFINED;
+  ASSERT_EQ(fine.regime, I::Regime::FINE);
+  for(double floor : {lo, 0.5 * (lo + hi), 0.999 * hi}) {
+    EXPECT_EQ(I::roi_median_fraction(fine, floor * degree), th.fine_roi_median_fraction) << floor;
+    EXPECT_EQ(I::roi_median_fraction(refined, floor * degree), 0.) << floor;
+  }
+  for(double floor : {0., 0.999 * lo, hi, 48.})
+    EXPECT_EQ(I::roi_median_fraction(fine, floor * degree), 0.) << floor;
+  EXPECT_EQ(I::roi_median_fraction(fine, -1.), 0.);
+}
+
 TEST(InputAnalysis, WithoutRefinementIsFineExceptCleanCoarse)
 {
   const I::Input_analysis a = I::without_refinement(analyze(cube(), {0.01, 0.})); // refined valley lines

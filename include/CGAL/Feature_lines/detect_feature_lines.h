@@ -92,7 +92,7 @@ namespace Feature_lines {
  *     on refined input under mild noise (a median dihedral angle below 18°) the ROI threshold is multiplied by 4/3, as the
  *     refined run's factors make the valleys of z shallower (see the user manual, "Architecture"). `roi_threshold`
  *     not given or negative: automatic, 0.15, and where the contrast filter is on (by default with the normals measure)
- *     on input traced without refinement under mild noise (8–18°) it is raised to 0.75 × the median of z where that is
+ *     on input traced without refinement with a noise floor of 8–25° it is raised to 0.75 × the median of z where that is
  *     larger, so that creases of 15–30° are found;
  *     a line found only above 0.15 is kept if its normal jump is concentrated at it, as at a crease and not across a
  *     rounded edge (user manual, "Architecture")} \cgalParamNEnd

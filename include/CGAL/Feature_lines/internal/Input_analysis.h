@@ -68,13 +68,15 @@ struct Regime_thresholds
   // ROI threshold ϵ multiplied by this: the two factors above make the valleys of z shallower, and mild
   // noise makes few valleys of that depth.
   double refined_mild_noise_roi_factor = 4. / 3.; // ϵ .15 → .2 with the default
-  // Input traced without refinement (FINE) under mild noise (the same gate, and a noise floor of at least
-  // `clean_noise_floor_degrees`) with the normals measure: the ROI threshold is raised to this fraction of
-  // the median of z, so that the shallow valleys of creases of 15–30° (z about .2–.6 where the median is
-  // about .9) enter it; the lines found only there must pass the shallow-line test, which tells them from
-  // rounded edges (Valley_tuning). Smooth clean meshes are left out: their ROI would grow over their curved
-  // parts, to no line.
+  // Input traced without refinement (FINE) with a noise floor in [`clean_noise_floor_degrees`,
+  // `fine_roi_max_noise_floor_degrees`) and the normals measure: the ROI threshold is raised to this
+  // fraction of the median of z, so that the shallow valleys of creases of 15–30° (z about .2–.6 where the
+  // median is about .9) enter it; the lines found only there must pass the contrast filter and the
+  // shallow-line test, which tells them from rounded edges (Valley_tuning). Smooth clean meshes are left
+  // out: their ROI would grow over their curved parts, to no line. Under heavier noise (σ = .4 mean edges:
+  // noise floors of 48° and more) the valleys of the noise are as shallow.
   double fine_roi_median_fraction = 0.75;
+  double fine_roi_max_noise_floor_degrees = 25.;
   // Refined input under heavy noise (a noise floor of at least `heavy_noise_floor_degrees`) that is
   // subdivided once has β multiplied by `heavy_noise_refined_beta_factor` instead: z then opens its
   // canyons along creases of 15–40° that the noise of the normals hides. With two or more subdivisions the
@@ -322,15 +324,15 @@ Input_analysis analyze_input(const Mesh_statistics<Geometry>& statistics, const 
 }
 
 /// `Valley_options::roi_median_fraction` for the valley lines of input of analysis `a` whose noise floor
-/// (median dihedral angle) is `noise_floor_radians`: `fine_roi_median_fraction` on FINE input under mild
-/// noise, else 0 (see `Regime_thresholds`).
+/// (median dihedral angle) is `noise_floor_radians`: `fine_roi_median_fraction` on FINE input whose noise
+/// floor is in the range of `Regime_thresholds::fine_roi_max_noise_floor_degrees`, else 0.
 inline double roi_median_fraction(const Input_analysis& a, double noise_floor_radians,
                                   const Regime_thresholds& th = Regime_thresholds())
 {
   constexpr double degree = CGAL_PI / 180.;
-  const bool mild = noise_floor_radians >= th.clean_noise_floor_degrees * degree &&
-                    noise_floor_radians < th.coarser_refinement_noise_floor_degrees * degree;
-  return a.regime == Regime::FINE && mild ? th.fine_roi_median_fraction : 0.;
+  const bool raised = noise_floor_radians >= th.clean_noise_floor_degrees * degree &&
+                      noise_floor_radians < th.fine_roi_max_noise_floor_degrees * degree;
+  return a.regime == Regime::FINE && raised ? th.fine_roi_median_fraction : 0.;
 }
 
 /// The analysis of an input that cannot be refined (its faces do not make a manifold surface): FINE,
