@@ -1,9 +1,10 @@
 // Copyright (c) 2026 CGAL Feature Lines contributors.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// The contrast filter: a line is kept where the normal jump across it stands out of the noise floor
-// of the mesh (its median dihedral angle), and, above a raised ROI threshold, where it is concentrated
-// at the line, as at a crease and not across a rounded edge.
+// The contrast filter: a line is kept where the normal jump across it stands out of the surface's own
+// jump (the same discs across the mesh's edges), on meshes whose noise floor (median dihedral angle)
+// turns the filter on, and, above a raised ROI threshold, where it is concentrated at the line, as at a
+// crease and not across a rounded edge.
 
 #ifndef CGAL_FEATURE_LINES_INTERNAL_CONTRAST_FILTER_H
 #define CGAL_FEATURE_LINES_INTERNAL_CONTRAST_FILTER_H

@@ -154,7 +154,7 @@ std::vector<std::vector<Vec3> > regime_lines(const Surface& surface, const Input
   if(!a.on_input_edges()) {
     Valley_options valley = s.valley;
     valley.roi_threshold *= a.roi_factor;
-    if(s.automatic_roi) // 0 unless the noise floor is measured (the contrast filter is on) and mild
+    if(s.automatic_roi) // 0 unless the noise floor is measured (the contrast filter is on) and in the raised range
       valley.roi_median_fraction = roi_median_fraction(a, valley.noise_floor_radians);
     lines = extract_valley_polylines(surface.geometry(), z, valley);
   }
