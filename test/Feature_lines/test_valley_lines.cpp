@@ -685,9 +685,7 @@ TEST(ValleyLines, ContrastIsThePercentileOfTheJumpsAlongTheLine)
   ASSERT_GT(crease.size(), 30u);
   FL::internal::Valley_graph vg;
   const std::vector<std::size_t> c = chain_of_vertices(g, vg, crease);
-  FL::internal::Disc_walk w;
-  w.stamp.assign(g.number_of_vertices(), 0);
-  w.normal = g.vertex_normals();
+  FL::internal::Disc_walk w(g);
   const double r = FL::internal::Valley_tuning::contrast_radius_edges * g.mean_edge_length * g.scale;
   // Every jump along a chain, measured as the filter does, and their `contrast_percentile`.
   const std::size_t percent = std::size_t(FL::internal::Valley_tuning::contrast_percentile);
@@ -734,9 +732,16 @@ TEST(ValleyLines, ContrastIsThePercentileOfTheJumpsAlongTheLine)
 // at most 45°, and k times the noise floor where no disc can be measured.
 TEST(ValleyLines, ContrastUnitIsTheSurfacesOwnJump)
 {
-  using FL::internal::surface_normal_jump;
   const auto radius = [](const FL::internal::Discrete_geometry<Mesh>& g) {
     return FL::internal::Valley_tuning::contrast_radius_edges * g.mean_edge_length * g.scale;
+  };
+  const auto surface_normal_jump = [](const FL::internal::Discrete_geometry<Mesh>& g, double r) {
+    FL::internal::Disc_walk w;
+    return FL::internal::surface_normal_jump(g, r, w);
+  };
+  const auto min_contrast_radians = [](const FL::internal::Discrete_geometry<Mesh>& g, double k, double floor, double r) {
+    FL::internal::Disc_walk w;
+    return FL::internal::min_contrast_radians(g, k, floor, r, w);
   };
   const Mesh plane = folded_grid(0.), mild = folded_grid(0.1), noisy = folded_grid(0.25);
   const FL::internal::Discrete_geometry<Mesh> gp(plane, get(CGAL::vertex_point, plane)),
@@ -756,12 +761,40 @@ TEST(ValleyLines, ContrastUnitIsTheSurfacesOwnJump)
 
   const double floor = FL::internal::median_dihedral_angle(gn), degree = M_PI / 180.;
   const double units = FL::internal::Valley_tuning::contrast_surface_jumps;
-  EXPECT_NEAR(FL::internal::min_contrast_radians(gn, 1., floor, radius(gn)), (std::min)(45. * degree, units * jn), 1e-12);
-  EXPECT_NEAR(FL::internal::min_contrast_radians(gn, 2., floor, radius(gn)), (std::min)(45. * degree, 2. * units * jn), 1e-12);
+  EXPECT_NEAR(min_contrast_radians(gn, 1., floor, radius(gn)), (std::min)(45. * degree, units * jn), 1e-12);
+  EXPECT_NEAR(min_contrast_radians(gn, 2., floor, radius(gn)), (std::min)(45. * degree, 2. * units * jn), 1e-12);
   const double narrow = 1e-3 * radius(gn); // no vertex on either side: nothing measured
   EXPECT_EQ(surface_normal_jump(gn, narrow), 0.);
-  EXPECT_NEAR(FL::internal::min_contrast_radians(gn, 1., floor, narrow), (std::min)(45. * degree, floor), 1e-12);
-  EXPECT_EQ(FL::internal::min_contrast_radians(gp, 1., FL::internal::median_dihedral_angle(gp), radius(gp)), 0.); // clean
+  EXPECT_NEAR(min_contrast_radians(gn, 1., floor, narrow), (std::min)(45. * degree, floor), 1e-12);
+  EXPECT_EQ(min_contrast_radians(gp, 1., FL::internal::median_dihedral_angle(gp), radius(gp)), 0.); // clean
+}
+
+// Where creases are dense (90° creases 10 grid steps apart, so that most discs of 4 steps see one), the
+// surface's own jump stays near that of the noise alone (a grid with one crease, the same noise) and far
+// below the median of the samples, which the creases set.
+TEST(ValleyLines, SurfaceJumpLeavesDenseCreasesOut)
+{
+  const double period = 1. / 3.; // creases at every sixth of the grid
+  const auto zigzag = [period](double x) { const double u = x / period - std::floor(x / period); return period * (std::min)(u, 1. - u); };
+  const auto fold = [](double x) { return -std::abs(x - 0.5); };
+  const Mesh one = test_meshes::to_mesh<Mesh>(test_meshes::profiled_grid(60, 0.25, fold, 0.25)),
+             many = test_meshes::to_mesh<Mesh>(test_meshes::profiled_grid(60, 0.25, zigzag, 0.25));
+  const FL::internal::Discrete_geometry<Mesh> g1(one, get(CGAL::vertex_point, one)), gz(many, get(CGAL::vertex_point, many));
+  const double r = FL::internal::Valley_tuning::contrast_radius_edges * g1.mean_edge_length * g1.scale;
+  FL::internal::Disc_walk w1, wz;
+  const double j1 = FL::internal::surface_normal_jump(g1, r, w1), jz = FL::internal::surface_normal_jump(gz, r, wz);
+  EXPECT_GT(jz, 0.5 * j1);
+  EXPECT_LT(jz, 2.5 * j1);
+  std::vector<double> samples; // every vertex's first edge, as surface_normal_jump samples them
+  for(std::size_t i = 0; i < gz.number_of_vertices(); ++i)
+    for(int j : FL::internal::stiffness_column(gz, i))
+      if(std::size_t(j) != i) {
+        const FL::internal::Vec3 across = wz.normal[i].cross(gz.point(std::size_t(j)) - gz.point(i)).normalized();
+        const double jump = FL::internal::normal_jump_radians(gz, i, across, r, wz);
+        if(std::isfinite(jump)) samples.push_back(jump);
+        break;
+      }
+  EXPECT_GT(FL::internal::median_in_place(samples), 1.8 * jz);
 }
 
 // A chain of vertex nodes up the column x = 1/2 of a `profiled_grid()` mesh.
@@ -788,9 +821,7 @@ TEST(ValleyLines, ShallowLineTestTellsACreaseFromARoundedEdge)
       FL::internal::Valley_graph vg;
       const std::vector<std::size_t> c = middle_column_chain(g, vg);
       EXPECT_EQ(c.size(), 41u);
-      FL::internal::Disc_walk w;
-      w.stamp.assign(g.number_of_vertices(), 0);
-      w.normal = g.vertex_normals();
+      FL::internal::Disc_walk w(g);
       const double h = g.mean_edge_length * g.scale;
       return FL::internal::concentrates_jump(g, vg, c, FL::internal::Valley_tuning::shallow_line_disc_edges * h,
                                              FL::internal::Valley_tuning::shallow_line_wide_disc_edges * h, w);

@@ -77,7 +77,9 @@ Valley_options valley_options_from_parameters(const NP& np, double default_contr
  * of the angle between the mean vertex normals on either side, within 4 mean edge lengths; a point whose
  * faces are wider than that, with no vertex on a side, counts as reaching it) is below min(45°, 4k × the
  * surface's own jump: the median of that angle across one edge at about 3000 vertices spread over the
- * mesh, which holds the noise the discs leave and the curvature within them; k × the median dihedral angle
+ * mesh, which holds the noise the discs leave and the curvature within them, or 1.55 times its lower
+ * quartile where that is less (the median a Rayleigh-distributed noise would give: where creases are dense,
+ * as on prisms and gears, the discs near them raise the median); k × the median dihedral angle
  * where no disc can be measured), when the median dihedral angle of the mesh's edges, the noise floor, is
  * at least 10° (on a clean mesh there is no filter). With `spur_length` > 0, lines of at most 20 mean edge lengths whose
  * every point lies within 2 of another line are dropped as well, shortest first (under noise, short

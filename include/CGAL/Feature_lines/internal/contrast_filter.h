@@ -36,6 +36,18 @@ struct Disc_walk
   std::vector<std::size_t> stamp, front;
   std::size_t tag = 0;
   std::vector<Vec3> normal; // the vertex normals, computed once: the discs overlap
+
+  Disc_walk() = default;
+  template <class Geometry>
+  explicit Disc_walk(const Geometry& g) { prepare(g); }
+  // Sizes the work space for g, once.
+  template <class Geometry>
+  void prepare(const Geometry& g)
+  {
+    if(stamp.size() == g.number_of_vertices() && normal.size() == stamp.size()) return;
+    stamp.assign(g.number_of_vertices(), 0);
+    normal = g.vertex_normals();
+  }
 };
 
 // Angles in radians between the mean normals (weighted by vertex area) of the vertices within distance
@@ -133,15 +145,18 @@ bool reaches_contrast(const Geometry& g, const Valley_graph& vg, const std::vect
   return true; // not reached: the last jump decides
 }
 
-// The surface's own contrast in radians (`Valley_tuning::contrast_surface_jumps`): the median of the normal
-// jump of discs of radius r across the first edge of every k-th vertex, k such that about
-// `contrast_surface_samples` vertices are measured; 0 if no jump can be measured.
+// The surface's own contrast in radians: the median normal jump of discs of radius r across one edge that
+// its noise and curvature alone would give, sampled across the first edge of every k-th vertex, k such that
+// about `contrast_surface_samples` vertices are measured; 0 if no jump can be measured. Discs within r of a
+// crease see the crease, and on meshes with many creases (prisms, gears) they are a large part of the
+// samples: their median is then above `Valley_tuning::rayleigh_median_per_lower_quartile` times their lower
+// quartile, the median that noise alone would give with that quartile (the jump between two noisy mean
+// normals is Rayleigh-distributed), and that is the estimate. Curvature alone narrows the spread, so on
+// smooth surfaces the estimate is the median.
 template <class Geometry>
-double surface_normal_jump(const Geometry& g, double r)
+double surface_normal_jump(const Geometry& g, double r, Disc_walk& w)
 {
-  Disc_walk w;
-  w.stamp.assign(g.number_of_vertices(), 0);
-  w.normal = g.vertex_normals();
+  w.prepare(g);
   const std::size_t n = g.number_of_vertices(), step = (std::max)(std::size_t(1), n / Valley_tuning::contrast_surface_samples);
   std::vector<double> jumps;
   for(std::size_t i = 0; i < n; i += step)
@@ -154,7 +169,9 @@ double surface_normal_jump(const Geometry& g, double r)
       }
       break;
     }
-  return median_in_place(jumps);
+  if(jumps.empty()) return 0.;
+  const double lower_quartile = kth_smallest(jumps, jumps.size() / 4);
+  return (std::min)(median_in_place(jumps), Valley_tuning::rayleigh_median_per_lower_quartile * lower_quartile);
 }
 
 // The least normal jump a line needs to be kept, in radians: k = `contrast_threshold` times
@@ -162,41 +179,40 @@ double surface_normal_jump(const Geometry& g, double r)
 // floor where that cannot be measured), at most `max_contrast_degrees` (a crease that sharp is kept
 // whatever the noise); 0, no filter, where k is 0 or the noise floor is below
 // `contrast_noise_floor_degrees` (a clean mesh: its weak lines are real). `noise_floor_radians` < 0:
-// the median dihedral angle of g.
+// the median dihedral angle of g. `w`: prepared here if the jump is measured.
 template <class Geometry>
-double min_contrast_radians(const Geometry& g, double contrast_threshold, double noise_floor_radians, double r)
+double min_contrast_radians(const Geometry& g, double contrast_threshold, double noise_floor_radians, double r, Disc_walk& w)
 {
   if(!(contrast_threshold > 0)) return 0.;
   const double floor_radians = noise_floor_radians >= 0 ? noise_floor_radians : median_dihedral_angle(g);
   if(!(floor_radians >= Valley_tuning::contrast_noise_floor_degrees * CGAL_PI / 180.)) return 0.;
-  const double surface = surface_normal_jump(g, r);
+  const double surface = surface_normal_jump(g, r, w);
   const double unit = surface > 0 ? Valley_tuning::contrast_surface_jumps * surface : floor_radians;
   return (std::min)(Valley_tuning::max_contrast_degrees * CGAL_PI / 180., contrast_threshold * unit);
 }
 
-// Whether a chain of `vg` passes the contrast filter (every chain does where the minimum is 0) and, if its
-// median z is at least `shallow_z`, the shallow-line test (`concentrates_jump()`; none where it is infinite).
+// Whether a chain of `vg` passes the contrast filter (every chain does where its minimum,
+// `min_contrast_radians()` of `contrast_threshold` and `noise_floor_radians`, is 0) and, if its median z
+// is at least `shallow_z`, the shallow-line test (`concentrates_jump()`; none where it is infinite).
 // `h`: the mean edge length in g.point() units.
 template <class Geometry>
 struct Contrast_filter
 {
   const Geometry& g;
   const Valley_graph& vg;
-  double min_radians;
   double radius, small_radius, wide_radius; // of the discs, in g.point() units
   double shallow_z;
-  mutable Disc_walk walk;
+  mutable Disc_walk walk; // before min_radians, which prepares it
+  double min_radians;
 
-  Contrast_filter(const Geometry& g, const Valley_graph& vg, double min_radians, double h,
-                  double shallow_z = std::numeric_limits<double>::infinity())
-    : g(g), vg(vg), min_radians(min_radians), radius(Valley_tuning::contrast_radius_edges * h),
+  Contrast_filter(const Geometry& g, const Valley_graph& vg, double contrast_threshold, double noise_floor_radians,
+                  double h, double shallow_z = std::numeric_limits<double>::infinity())
+    : g(g), vg(vg), radius(Valley_tuning::contrast_radius_edges * h),
       small_radius(Valley_tuning::shallow_line_disc_edges * h),
-      wide_radius(Valley_tuning::shallow_line_wide_disc_edges * h), shallow_z(shallow_z)
+      wide_radius(Valley_tuning::shallow_line_wide_disc_edges * h), shallow_z(shallow_z),
+      min_radians(min_contrast_radians(g, contrast_threshold, noise_floor_radians, radius, walk))
   {
-    if(min_radians > 0 || std::isfinite(shallow_z)) {
-      walk.stamp.assign(g.number_of_vertices(), 0);
-      walk.normal = g.vertex_normals();
-    }
+    if(min_radians > 0 || std::isfinite(shallow_z)) walk.prepare(g);
   }
   bool operator()(const std::vector<std::size_t>& c) const
   {

@@ -161,7 +161,7 @@ std::vector<std::vector<Vec3> > extract_valley_polylines(const Basic_surface_geo
   contract_short_links(vg, o.spur_length, h);
 
   const Contrast_filter<Basic_surface_geometry<T> > contrast(
-      g, vg, min_contrast_radians(g, o.contrast_threshold, o.noise_floor_radians, Valley_tuning::contrast_radius_edges * h_fit), h_fit,
+      g, vg, o.contrast_threshold, o.noise_floor_radians, h_fit,
       roi > o.roi_threshold ? o.roi_threshold : std::numeric_limits<double>::infinity());
   return filtered_polylines(vg, o.saliency_threshold, o.gap_bridging, h, contrast, o.spur_length > 0, saliency_out);
 }

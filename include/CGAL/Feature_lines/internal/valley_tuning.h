@@ -78,11 +78,14 @@ struct Valley_tuning
   // The contrast of a line is this percentile of the normal jump along it.
   static constexpr int contrast_percentile = 75;
   // The least contrast is k (`contrast_threshold`) times `contrast_surface_jumps` times the surface's own
-  // contrast: the median normal jump across one edge at each of about `contrast_surface_samples` vertices
-  // spread over the mesh, measured as a line's contrast is. It holds what a line must stand out of, in the
+  // contrast: the median normal jump across one edge, without the creases, at about `contrast_surface_samples`
+  // vertices spread over the mesh, measured as a line's contrast is. It holds what a line must stand out of, in the
   // filter's own units: the noise that the discs do not average out, and the curvature within a disc.
   static constexpr double contrast_surface_jumps = 4.;
   static constexpr std::size_t contrast_surface_samples = 3000;
+  // The median of a Rayleigh distribution over its lower quartile, sqrt(ln 2 / ln(4/3)): the surface's own
+  // contrast is estimated from the lower quartile of the samples, which the creases do not reach.
+  static constexpr double rayleigh_median_per_lower_quartile = 1.5522;
   // A line whose normal jump reaches this is kept, whatever the noise.
   static constexpr double max_contrast_degrees = 45.;
   // Regime rule: the filter acts only where the noise floor (median dihedral angle) reaches this;
