@@ -1,5 +1,6 @@
 // Valley-line extraction (§4): synthetic canyon functions z = 1 - exp(-d²/σ²) around known curves.
 #include <CGAL/Feature_lines/valley_lines.h>
+#include <CGAL/Feature_lines/internal/input_edge_routes.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polyhedron_3.h>
@@ -885,4 +886,57 @@ TEST(ValleyLines, BadParametersThrow)
   EXPECT_THROW(FL::extract_valley_lines(m, z, out, FL::parameters::spur_length(inf)), std::invalid_argument);
   EXPECT_THROW(FL::extract_valley_lines(m, z, out, FL::parameters::contrast_threshold(-1.)), std::invalid_argument);
   EXPECT_TRUE(lines.empty());
+}
+
+// Routes on input edges (input_edge_routes.h): a coarse grid folded by 90° along the column of vertices
+// x = 1/2, and lines of points beside the fold, as the valley lines of its refinement run.
+namespace {
+
+using Route_geometry = FL::internal::Discrete_geometry<Mesh>;
+
+std::vector<FL::internal::Vec3> line_beside(double x, double y0, double y1, double step)
+{
+  std::vector<FL::internal::Vec3> l;
+  for(double y = y0; y <= y1 + 1e-12; y += step) l.emplace_back(x, y, -std::abs(x - 0.5));
+  return l;
+}
+
+} // namespace
+
+TEST(InputEdgeRoutes, ALineBesideACreaseMovesOntoItsInputEdges)
+{
+  const Mesh m = test_meshes::to_mesh<Mesh>(test_meshes::profiled_grid(12, 0.25, [](double x) { return -std::abs(x - 0.5); }, 0.));
+  const Route_geometry g(m, get(CGAL::vertex_point, m));
+  const double h = g.mean_edge_length, floor = 10. * M_PI / 180.;
+  const FL::internal::Input_edge_router<Route_geometry> router(g, floor);
+  // beside the fold by a third of an edge: the route runs on the fold's vertices, end to end
+  const std::vector<std::size_t> path = router.route(line_beside(0.5 + 0.3 * h, 0.05, 0.95, 0.25 * h));
+  ASSERT_GE(path.size(), 8u);
+  for(std::size_t v : path) EXPECT_NEAR(g.input_points[v].x(), 0.5, 1e-12);
+  EXPECT_LT(g.input_points[path.front()].y(), 0.05 + 1.5 * h);
+  EXPECT_GT(g.input_points[path.back()].y(), 0.95 - 1.5 * h);
+  // on a flat part there is no crease to move onto
+  EXPECT_TRUE(router.route(line_beside(0.2 + 0.3 * h, 0.05, 0.95, 0.25 * h)).empty());
+  // nor with the noise floor of a mesh whose every edge bends as much as the fold (2 floors: 100° > 90°)
+  EXPECT_TRUE(FL::internal::Input_edge_router<Route_geometry>(g, 50. * M_PI / 180.).route(line_beside(0.5 + 0.3 * h, 0.05, 0.95, 0.25 * h)).empty());
+
+  // Two lines along the fold that meet at a point beside it (a junction), a third on top of the first and a
+  // line on the flat part: the first two move, meeting where they met; the third is dropped; the last stays.
+  const auto a = line_beside(0.5 + 0.3 * h, 0.05, 0.5, 0.25 * h), b = line_beside(0.5 + 0.3 * h, a.back().y(), 0.95, 0.25 * h);
+  const auto c = line_beside(0.5 - 0.2 * h, 0.05, 0.5, 0.25 * h), flat = line_beside(0.2, 0.05, 0.95, 0.25 * h);
+  const std::vector<std::vector<FL::internal::Vec3> > moved = FL::internal::routed_on_input_edges(g, {a, b, c, flat}, floor);
+  ASSERT_EQ(moved.size(), 3u);
+  EXPECT_EQ(moved[0].back(), a.back());
+  EXPECT_EQ(moved[1].front(), a.back());
+  for(std::size_t k = 0; k + 1 < moved[0].size(); ++k) EXPECT_NEAR(moved[0][k].x(), 0.5, 1e-12);
+  for(std::size_t k = 1; k < moved[1].size(); ++k) EXPECT_NEAR(moved[1][k].x(), 0.5, 1e-12);
+  EXPECT_EQ(moved[2], flat);
+}
+
+TEST(InputEdgeRoutes, BacktracksAreRemoved)
+{
+  using Router = FL::internal::Input_edge_router<Route_geometry>;
+  EXPECT_EQ(Router::without_backtracks({1, 2, 3, 2, 4}), (std::vector<std::size_t>{1, 2, 4}));
+  EXPECT_EQ(Router::without_backtracks({1, 2, 3, 4, 3, 2, 5}), (std::vector<std::size_t>{1, 2, 5}));
+  EXPECT_EQ(Router::without_backtracks({5, 1, 2, 3, 1, 5}), (std::vector<std::size_t>{1, 2, 3, 1})); // closed
 }

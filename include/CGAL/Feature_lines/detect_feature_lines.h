@@ -62,7 +62,8 @@ namespace Feature_lines {
  *     is unchanged) until its mean edge length is at most this fraction of the bounding-box diagonal, within a face
  *     limit (on noisy input, one subdivision less where two or more are needed and that ends nearer to it on a
  *     log scale, and none for a uniform mildly noisy mesh within √2 of it); what is done on the refined mesh
- *     depends on the regime of the input (see the user manual, "Architecture").
+ *     depends on the regime of the input (see the user manual, "Architecture"); on noisy input, a valley line traced
+ *     on the refined mesh is moved onto the chain of input edges it runs along where that chain is plainly a crease.
  *     Lines are reported on the input surface and the output maps hold the values at the input vertices. 0 disables it.}
  *     \cgalParamType{double >= 0} \cgalParamDefault{0.01} \cgalParamNEnd
  *   \cgalParamNBegin{sharp_edge_angle} \cgalParamDescription{on clean CAD tessellations, and on coarse meshes that are
@@ -71,7 +72,7 @@ namespace Feature_lines {
  *     (and, under noise, in the canyon of z; see the user manual, "Architecture"). A negative value chooses it: on
  *     clean input the gap of the histogram of the input's dihedral angles, together with the edges of at least 12°
  *     that bend alone (no edge beside them bending alike, as the strips of a tessellated fillet do); else 30°. T(C)
- *     does not filter lines on input edges. 0 traces valley lines on all meshes.}
+ *     does not filter lines on input edges. 0 traces valley lines on all meshes and leaves them where they are traced.}
  *     \cgalParamType{double at most 180} \cgalParamDefault{automatic (-1) with `Measure::NORMALS`, 0 otherwise} \cgalParamNEnd
  *   \cgalParamNBegin{contrast_threshold} \cgalParamDescription{as in `extract_valley_lines()`; the noise floor that turns
  *     it on is that of the input mesh, the surface's own jump that of the mesh the lines are traced on} \cgalParamDefault{1 with `Measure::NORMALS` (on noisy coarse CAD meshes it drops lines along noisy

@@ -14,6 +14,7 @@
 #include <CGAL/Feature_lines/internal/Refined_surface.h>
 #include <CGAL/Feature_lines/internal/huge_pages.h>
 #include <CGAL/Feature_lines/internal/input_edge_lines.h>
+#include <CGAL/Feature_lines/internal/input_edge_routes.h>
 #include <CGAL/Feature_lines/internal/pipeline_measure.h>
 
 #include <CGAL/boost/graph/named_params_helper.h>
@@ -157,6 +158,9 @@ std::vector<std::vector<Vec3> > regime_lines(const Surface& surface, const Input
     if(s.automatic_roi) // 0 unless the noise floor is measured (the contrast filter is on) and in the raised range
       valley.roi_median_fraction = roi_median_fraction(a, valley.noise_floor_radians);
     lines = extract_valley_polylines(surface.geometry(), z, valley);
+    if constexpr(Surface::is_refined) // noisy refined input: the lines of creases moved onto their input edges
+      if(a.statistics.noise_floor_radians >= Regime_thresholds().clean_noise_floor_degrees * CGAL_PI / 180.)
+        lines = routed_on_input_edges(input_core, lines, a.statistics.noise_floor_radians);
   }
   t.lines = Pipeline_timings::since(start);
   return lines;

@@ -102,6 +102,28 @@ struct Valley_tuning
   static constexpr double shallow_line_disc_edges = 3.;
   static constexpr double shallow_line_wide_disc_edges = 6.;
   static constexpr double shallow_line_min_concentration = 0.9;
+
+  // ---- routes on input edges, input_edge_routes.h (lengths in mean input edges)
+  // A valley line of refined input is searched for a chain of input edges within this distance of it, from
+  // the vertices within `route_end_edges` of its ends (at `route_end_weight` times their distance from them).
+  static constexpr double route_corridor_edges = 1.5;
+  static constexpr double route_end_edges = 1.5;
+  static constexpr double route_end_weight = 2.;
+  // An edge costs its length times 1 + this times (its midpoint's distance from the line)²: the chain keeps
+  // to the line...
+  static constexpr double route_offset_weight = 4.;
+  // ...less this fraction where the edge bends by `route_crease_degrees` or more (in proportion below): of
+  // two chains along the line, the one on the crease.
+  static constexpr double route_bend_discount = 0.8;
+  static constexpr double route_crease_degrees = 60.;
+  // The chain replaces the line only if it is plainly a crease: at least this share of its length on edges
+  // that bend by `route_bent_floors` times the input's noise floor or more, and at least
+  // `route_min_length_ratio` of the line's length (a chain across a large face cuts the line short).
+  static constexpr double route_bent_share = 0.8;
+  static constexpr double route_bent_floors = 2.;
+  static constexpr double route_min_length_ratio = 0.9;
+  // A line whose chain runs this share of its length on the chains of earlier lines is dropped.
+  static constexpr double route_redundant_share = 0.5;
 };
 
 } // namespace internal
