@@ -155,9 +155,9 @@ public:
   // length times 1 + `route_offset_weight` × (its midpoint's distance from l in mean edges)², less
   // `route_bend_discount` times the share of `route_crease_degrees` its dihedral angle reaches; a free end
   // starts from any vertex within `route_end_edges` of it at `route_end_weight` times that distance. Empty
-  // unless the route is plainly a crease: at least
-  // `route_bent_share` of its length on edges that bend by `route_bent_floors` noise floors or more, and at
-  // least `route_min_length_ratio` of l's length (no shortcut across a face), without a repeated edge.
+  // unless the route is plainly a crease: at least `route_bent_share` of its length on edges that bend by
+  // `route_bent_floors` noise floors or more, at least `route_min_length_ratio` of l's length (no shortcut
+  // across a face), and no edge repeated once its backtracks are removed.
   std::vector<std::size_t> route(const std::vector<Vec3>& l) const
   {
     if(l.size() < 2 || !(h_ > 0) || !(floor_ > 0)) return {};
