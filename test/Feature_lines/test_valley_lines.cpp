@@ -786,15 +786,8 @@ TEST(ValleyLines, SurfaceJumpLeavesDenseCreasesOut)
   const double j1 = FL::internal::surface_normal_jump(g1, r, w1), jz = FL::internal::surface_normal_jump(gz, r, wz);
   EXPECT_GT(jz, 0.5 * j1);
   EXPECT_LT(jz, 2.5 * j1);
-  std::vector<double> samples; // every vertex's first edge, as surface_normal_jump samples them
-  for(std::size_t i = 0; i < gz.number_of_vertices(); ++i)
-    for(int j : FL::internal::stiffness_column(gz, i))
-      if(std::size_t(j) != i) {
-        const FL::internal::Vec3 across = wz.normal[i].cross(gz.point(std::size_t(j)) - gz.point(i)).normalized();
-        const double jump = FL::internal::normal_jump_radians(gz, i, across, r, wz);
-        if(std::isfinite(jump)) samples.push_back(jump);
-        break;
-      }
+  std::vector<double> samples = FL::internal::surface_jump_samples(gz, r, wz);
+  ASSERT_GT(samples.size(), 3000u); // every vertex of the 61 x 61 grid that measures a jump
   EXPECT_GT(FL::internal::median_in_place(samples), 1.8 * jz);
 }
 

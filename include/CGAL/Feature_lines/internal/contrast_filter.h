@@ -145,16 +145,10 @@ bool reaches_contrast(const Geometry& g, const Valley_graph& vg, const std::vect
   return true; // not reached: the last jump decides
 }
 
-// The surface's own contrast in radians: the median normal jump of discs of radius r across one edge that
-// its noise and curvature alone would give, sampled across the first edge of every k-th vertex, k such that
-// about `contrast_surface_samples` vertices are measured; 0 if no jump can be measured. Discs within r of a
-// crease see the crease, and on meshes with many creases (prisms, gears) they are a large part of the
-// samples: their median is then above `Valley_tuning::rayleigh_median_per_lower_quartile` times their lower
-// quartile, the median that noise alone would give with that quartile (the jump between two noisy mean
-// normals is Rayleigh-distributed), and that is the estimate. Curvature alone narrows the spread, so on
-// smooth surfaces the estimate is the median.
+// The samples of the surface's own contrast: the normal jumps of discs of radius r across the first edge of
+// every k-th vertex, k such that about `contrast_surface_samples` vertices are measured (those measured).
 template <class Geometry>
-double surface_normal_jump(const Geometry& g, double r, Disc_walk& w)
+std::vector<double> surface_jump_samples(const Geometry& g, double r, Disc_walk& w)
 {
   w.prepare(g);
   const std::size_t n = g.number_of_vertices(), step = (std::max)(std::size_t(1), n / Valley_tuning::contrast_surface_samples);
@@ -169,6 +163,20 @@ double surface_normal_jump(const Geometry& g, double r, Disc_walk& w)
       }
       break;
     }
+  return jumps;
+}
+
+// The surface's own contrast in radians: the median of `surface_jump_samples()` that its noise and
+// curvature alone would give; 0 if no jump can be measured. Discs within r of a crease see the crease,
+// and on meshes with many creases (prisms, gears) they are a large part of the samples: their median is
+// then above `Valley_tuning::rayleigh_median_per_lower_quartile` times their lower quartile, the median
+// that noise alone would give with that quartile (the jump between two noisy mean normals is
+// Rayleigh-distributed), and that is the estimate. Curvature alone narrows the spread, so on smooth
+// surfaces the estimate is the median.
+template <class Geometry>
+double surface_normal_jump(const Geometry& g, double r, Disc_walk& w)
+{
+  std::vector<double> jumps = surface_jump_samples(g, r, w);
   if(jumps.empty()) return 0.;
   const double lower_quartile = kth_smallest(jumps, jumps.size() / 4);
   return (std::min)(median_in_place(jumps), Valley_tuning::rayleigh_median_per_lower_quartile * lower_quartile);

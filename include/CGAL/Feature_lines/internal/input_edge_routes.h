@@ -11,6 +11,8 @@
 
 #include <CGAL/Feature_lines/internal/Discrete_geometry.h>
 #include <CGAL/Feature_lines/internal/dihedral_angles.h>
+#include <CGAL/Feature_lines/internal/redundant_lines.h>
+#include <CGAL/Feature_lines/internal/Surface_geometry.h>
 #include <CGAL/Feature_lines/internal/valley_tuning.h>
 
 #include <CGAL/number_type_config.h>
@@ -26,6 +28,7 @@
 #include <queue>
 #include <set>
 #include <unordered_map>
+#include <unordered_set>
 #include <utility>
 #include <vector>
 
@@ -36,14 +39,9 @@ namespace internal {
 // Distance from p to the polyline l (to its one point if it has one).
 inline double distance_to_polyline(const Vec3& p, const std::vector<Vec3>& l)
 {
-  double best = l.empty() ? std::numeric_limits<double>::infinity() : (p - l[0]).squaredNorm();
-  for(std::size_t k = 0; k + 1 < l.size(); ++k) {
-    const Vec3 ab = l[k + 1] - l[k];
-    const double length2 = ab.squaredNorm();
-    const double t = length2 > 0 ? (std::max)(0., (std::min)(1., (p - l[k]).dot(ab) / length2)) : 0.;
-    best = (std::min)(best, (l[k] + t * ab - p).squaredNorm());
-  }
-  return std::sqrt(best);
+  double best = l.empty() ? std::numeric_limits<double>::infinity() : (p - l[0]).norm();
+  for(std::size_t k = 0; k + 1 < l.size(); ++k) best = (std::min)(best, point_segment_distance(p, l[k], l[k + 1]));
+  return best;
 }
 
 inline double polyline_length(const std::vector<Vec3>& l)
@@ -64,11 +62,11 @@ public:
   template <class F>
   void for_each_within(const Vec3& p, double r, const F& f) const
   {
-    const long reach = long(std::ceil(r / cell_));
+    const long long reach = (long long)(std::ceil(r / cell_));
     const Key c = key(p);
-    for(long i = -reach; i <= reach; ++i)
-      for(long j = -reach; j <= reach; ++j)
-        for(long k = -reach; k <= reach; ++k) {
+    for(long long i = -reach; i <= reach; ++i)
+      for(long long j = -reach; j <= reach; ++j)
+        for(long long k = -reach; k <= reach; ++k) {
           const auto it = cells_.find({c[0] + i, c[1] + j, c[2] + k});
           if(it == cells_.end()) continue;
           for(std::size_t v : it->second)
@@ -77,10 +75,14 @@ public:
   }
 
 private:
-  typedef std::array<long, 3> Key;
+  typedef std::array<long long, 3> Key;
   Key key(const Vec3& p) const
   {
-    return {long(std::floor(p.x() / cell_)), long(std::floor(p.y() / cell_)), long(std::floor(p.z() / cell_))};
+    // clamped far beyond any cell of a real input (as in for_pairs_within): the cast stays in range
+    const double max_cell = 1e15;
+    Key k;
+    for(int d = 0; d < 3; ++d) k[std::size_t(d)] = (long long)((std::max)(-max_cell, (std::min)(max_cell, std::floor(p[d] / cell_))));
+    return k;
   }
   const std::vector<Vec3>& points_;
   double cell_;
@@ -95,18 +97,8 @@ class Input_edge_router
 public:
   Input_edge_router(const InputGeometry& input, double noise_floor_radians)
     : input_(input), points_(input.input_points), h_(input.mean_edge_length), floor_(noise_floor_radians),
-      cells_(input.input_points, input.mean_edge_length), ring_(input.input_points.size())
+      cells_(input.input_points, input.mean_edge_length)
   {
-    for(const auto& t : input.faces)
-      for(int k = 0; k < 3; ++k) {
-        const std::size_t a = std::size_t(t[k]), b = std::size_t(t[(k + 1) % 3]);
-        ring_[a].push_back(b);
-        ring_[b].push_back(a);
-      }
-    for(auto& r : ring_) {
-      std::sort(r.begin(), r.end());
-      r.erase(std::unique(r.begin(), r.end()), r.end());
-    }
   }
 
   // Each line moved onto its route where it has one (`route()`), else as it is. A line whose route runs for
@@ -122,13 +114,12 @@ public:
         for(const Vec3* p : {&l.front(), &l.back()}) ++ends[{p->x(), p->y(), p->z()}];
     auto is_junction = [&](const Vec3& p) { const auto it = ends.find({p.x(), p.y(), p.z()}); return it != ends.end() && it->second > 1; };
 
-    std::set<std::pair<std::size_t, std::size_t> > used;
+    std::set<Edge> used;
     std::vector<std::vector<Vec3> > out;
     out.reserve(lines.size());
     for(const auto& l : lines) {
       const std::vector<std::size_t> path = route(l);
-      std::vector<std::pair<std::size_t, std::size_t> > edges;
-      for(std::size_t k = 0; k + 1 < path.size(); ++k) edges.emplace_back((std::min)(path[k], path[k + 1]), (std::max)(path[k], path[k + 1]));
+      const std::vector<Edge> edges = edges_of(path);
       double on_used = 0., total = 0.;
       for(const auto& e : edges) {
         const double length = (points_[e.second] - points_[e.first]).norm();
@@ -162,8 +153,8 @@ public:
   {
     if(l.size() < 2 || !(h_ > 0) || !(floor_ > 0)) return {};
     const bool closed = l.front() == l.back();
-    std::unordered_map<std::size_t, bool> corridor;
-    for(const Vec3& p : l) cells_.for_each_within(p, Valley_tuning::route_corridor_edges * h_, [&](std::size_t v) { corridor[v] = true; });
+    std::unordered_set<std::size_t> corridor;
+    for(const Vec3& p : l) cells_.for_each_within(p, Valley_tuning::route_corridor_edges * h_, [&](std::size_t v) { corridor.insert(v); });
     std::vector<std::vector<Vec3> > pieces;
     if(closed && l.size() > 3) {
       pieces.emplace_back(l.begin(), l.begin() + std::ptrdiff_t(l.size() / 2) + 1);
@@ -206,7 +197,16 @@ public:
   }
 
 private:
-  void end_vertices(const Vec3& p, const std::unordered_map<std::size_t, bool>& corridor,
+  typedef std::pair<std::size_t, std::size_t> Edge; // of input vertices, the smaller first
+
+  static std::vector<Edge> edges_of(const std::vector<std::size_t>& path)
+  {
+    std::vector<Edge> edges;
+    for(std::size_t k = 0; k + 1 < path.size(); ++k) edges.emplace_back((std::min)(path[k], path[k + 1]), (std::max)(path[k], path[k + 1]));
+    return edges;
+  }
+
+  void end_vertices(const Vec3& p, const std::unordered_set<std::size_t>& corridor,
                     std::vector<std::pair<std::size_t, double> >& out) const
   {
     cells_.for_each_within(p, Valley_tuning::route_end_edges * h_, [&](std::size_t v) {
@@ -223,7 +223,7 @@ private:
   }
 
   // Dijkstra's shortest path inside the corridor from the sources to the target of least total cost.
-  std::vector<std::size_t> least_cost_path(const std::vector<Vec3>& piece, const std::unordered_map<std::size_t, bool>& corridor,
+  std::vector<std::size_t> least_cost_path(const std::vector<Vec3>& piece, const std::unordered_set<std::size_t>& corridor,
                                            const std::vector<std::pair<std::size_t, double> >& sources,
                                            const std::vector<std::pair<std::size_t, double> >& targets) const
   {
@@ -241,8 +241,9 @@ private:
       const auto [d, v] = queue.top();
       queue.pop();
       if(d > best[v].first) continue;
-      for(std::size_t u : ring_[v]) {
-        if(!corridor.count(u)) continue;
+      for(int j : stiffness_column(input_, v)) { // the 1-ring of v, and v itself
+        const std::size_t u = std::size_t(j);
+        if(u == v || !corridor.count(u)) continue;
         const double c = d + edge_cost(v, u, piece);
         const auto it = best.find(u);
         if(it == best.end() || c < it->second.first) {
@@ -272,8 +273,7 @@ private:
 
   bool is_plainly_a_crease(const std::vector<std::size_t>& path, const std::vector<Vec3>& l) const
   {
-    std::vector<std::pair<std::size_t, std::size_t> > edges;
-    for(std::size_t k = 0; k + 1 < path.size(); ++k) edges.emplace_back((std::min)(path[k], path[k + 1]), (std::max)(path[k], path[k + 1]));
+    std::vector<Edge> edges = edges_of(path);
     std::sort(edges.begin(), edges.end());
     if(std::adjacent_find(edges.begin(), edges.end()) != edges.end()) return false;
     double bent = 0., total = 0.;
@@ -290,7 +290,6 @@ private:
   const std::vector<Vec3>& points_;
   double h_, floor_;
   Vertex_cells cells_;
-  std::vector<std::vector<std::size_t> > ring_;
 };
 
 // `lines` (in input coordinates, traced on a refinement of `input`) moved onto their routes on the input's
