@@ -13,6 +13,7 @@
 #include <tbb/task_arena.h>
 #endif
 
+#include <algorithm>
 #include <functional>
 #include <iostream>
 #include <limits>
@@ -903,15 +904,15 @@ TEST(InputEdgeRoutes, ALineBesideACreaseMovesOntoItsInputEdges)
   const double h = g.mean_edge_length, floor = 10. * M_PI / 180.;
   const FL::internal::Input_edge_router<Route_geometry> router(g, floor);
   // beside the fold by a third of an edge: the route runs on the fold's vertices, end to end
-  const std::vector<std::size_t> path = router.route(line_beside(0.5 + 0.3 * h, 0.05, 0.95, 0.25 * h));
+  const std::vector<std::size_t> path = router.route(line_beside(0.5 + 0.3 * h, 0.05, 0.95, 0.25 * h)).vertices;
   ASSERT_GE(path.size(), 8u);
   for(std::size_t v : path) EXPECT_NEAR(g.input_points[v].x(), 0.5, 1e-12);
   EXPECT_LT(g.input_points[path.front()].y(), 0.05 + 1.5 * h);
   EXPECT_GT(g.input_points[path.back()].y(), 0.95 - 1.5 * h);
   // on a flat part there is no crease to move onto
-  EXPECT_TRUE(router.route(line_beside(0.2 + 0.3 * h, 0.05, 0.95, 0.25 * h)).empty());
+  EXPECT_TRUE(router.route(line_beside(0.2 + 0.3 * h, 0.05, 0.95, 0.25 * h)).points.empty());
   // nor with the noise floor of a mesh whose every edge bends as much as the fold (2 floors: 100° > 90°)
-  EXPECT_TRUE(FL::internal::Input_edge_router<Route_geometry>(g, 50. * M_PI / 180.).route(line_beside(0.5 + 0.3 * h, 0.05, 0.95, 0.25 * h)).empty());
+  EXPECT_TRUE(FL::internal::Input_edge_router<Route_geometry>(g, 50. * M_PI / 180.).route(line_beside(0.5 + 0.3 * h, 0.05, 0.95, 0.25 * h)).points.empty());
 
   // Two lines along the fold that meet at a point beside it (a junction), a third on top of the first and a
   // line on the flat part: the first two move, meeting where they met; the third is dropped; the last stays.
@@ -924,6 +925,45 @@ TEST(InputEdgeRoutes, ALineBesideACreaseMovesOntoItsInputEdges)
   for(std::size_t k = 0; k + 1 < moved[0].size(); ++k) EXPECT_NEAR(moved[0][k].x(), 0.5, 1e-12);
   for(std::size_t k = 1; k < moved[1].size(); ++k) EXPECT_NEAR(moved[1][k].x(), 0.5, 1e-12);
   EXPECT_EQ(moved[2], flat);
+}
+
+TEST(InputEdgeRoutes, AnEndInsideAnInputEdgeStartsTheRouteThere)
+{
+  // A line of the refinement from the midpoint of one edge of the fold to the midpoint of the next, bending
+  // beside the fold's vertex between them: the route is those two half edges, not one vertex or a detour.
+  const Mesh m = test_meshes::to_mesh<Mesh>(test_meshes::profiled_grid(12, 0.25, [](double x) { return -std::abs(x - 0.5); }, 0.));
+  const Route_geometry g(m, get(CGAL::vertex_point, m));
+  std::vector<std::size_t> on_fold; // the fold's vertices by y
+  for(std::size_t v = 0; v < g.input_points.size(); ++v)
+    if(g.input_points[v].x() == 0.5) on_fold.push_back(v);
+  std::sort(on_fold.begin(), on_fold.end(), [&](std::size_t u, std::size_t v) { return g.input_points[u].y() < g.input_points[v].y(); });
+  ASSERT_EQ(on_fold.size(), 13u);
+  const auto fold = [&](std::size_t j) { return g.input_points[on_fold[j]]; };
+  const FL::internal::Vec3 a = 0.5 * (fold(5) + fold(6)), b = 0.5 * (fold(6) + fold(7));
+  const FL::internal::Vec3 beside(0.5 + 0.2 * g.mean_edge_length, fold(6).y(), -0.2 * g.mean_edge_length);
+  const auto route = FL::internal::Input_edge_router<Route_geometry>(g, 10. * M_PI / 180.).route({a, beside, b});
+  ASSERT_EQ(route.points.size(), 3u);
+  EXPECT_EQ(route.points.front(), a);
+  EXPECT_EQ(route.points.back(), b);
+  EXPECT_EQ(route.vertices, (std::vector<std::size_t>{on_fold[6]}));
+}
+
+TEST(InputEdgeRoutes, NearestVertexOfTheCellsIsTheNearest)
+{
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1., 1.);
+  std::vector<FL::internal::Vec3> points;
+  for(int i = 0; i < 300; ++i) points.emplace_back(u(rng), 0.3 * u(rng), 0.05 * u(rng));
+  const FL::internal::Vertex_cells cells(points, 0.07);
+  for(int q = 0; q < 200; ++q) {
+    const FL::internal::Vec3 p(1.5 * u(rng), 1.5 * u(rng), 1.5 * u(rng)); // inside the cloud and away from it
+    std::size_t brute = 0;
+    for(std::size_t i = 1; i < points.size(); ++i)
+      if((points[i] - p).norm() < (points[brute] - p).norm()) brute = i;
+    EXPECT_EQ(cells.nearest(p), brute);
+  }
+  const std::vector<FL::internal::Vec3> none;
+  EXPECT_EQ(FL::internal::Vertex_cells(none, 1.).nearest(FL::internal::Vec3(0, 0, 0)), std::numeric_limits<std::size_t>::max());
 }
 
 TEST(InputEdgeRoutes, BacktracksAreRemoved)

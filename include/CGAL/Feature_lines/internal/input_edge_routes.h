@@ -57,7 +57,16 @@ class Vertex_cells
 public:
   Vertex_cells(const std::vector<Vec3>& points, double cell) : points_(points), cell_(cell)
   {
-    for(std::size_t i = 0; i < points.size(); ++i) cells_[key(points[i])].push_back(i);
+    lo_ = {0, 0, 0};
+    hi_ = {0, 0, 0};
+    for(std::size_t i = 0; i < points.size(); ++i) {
+      const Key k = key(points[i]);
+      for(std::size_t d = 0; d < 3; ++d) {
+        lo_[d] = i == 0 ? k[d] : (std::min)(lo_[d], k[d]);
+        hi_[d] = i == 0 ? k[d] : (std::max)(hi_[d], k[d]);
+      }
+      cells_[k].push_back(i);
+    }
   }
   template <class F>
   void for_each_within(const Vec3& p, double r, const F& f) const
@@ -74,8 +83,39 @@ public:
         }
   }
 
+  // The vertex nearest to p; std::size_t(-1) if there is none. The cells at Chebyshev distance r from p's
+  // lie at least (r - 1) cells away from p: the shells are searched until they lie beyond the nearest found.
+  std::size_t nearest(const Vec3& p) const
+  {
+    std::size_t best = std::numeric_limits<std::size_t>::max();
+    double least = std::numeric_limits<double>::infinity();
+    const Key c = key(p);
+    auto visit = [&](long long i, long long j, long long k) {
+      const auto it = cells_.find({c[0] + i, c[1] + j, c[2] + k});
+      if(it == cells_.end()) return;
+      for(std::size_t v : it->second) {
+        const double d = (points_[v] - p).norm();
+        if(d < least) { least = d; best = v; }
+      }
+    };
+    for(long long r = 0; r <= reach_limit(c) && double(r - 1) * cell_ <= least; ++r)
+      for(long long i = -r; i <= r; ++i)
+        for(long long j = -r; j <= r; ++j) {
+          const bool inside = std::abs(i) < r && std::abs(j) < r; // then only k = ±r is on the shell
+          for(long long k = -r; k <= r; k += (inside && r > 0) ? 2 * r : 1) visit(i, j, k);
+        }
+    return best;
+  }
+
 private:
   typedef std::array<long long, 3> Key;
+  // the shell beyond which no cell is occupied
+  long long reach_limit(const Key& c) const
+  {
+    long long r = 0;
+    for(int d = 0; d < 3; ++d) r = (std::max)({r, std::abs(c[std::size_t(d)] - lo_[std::size_t(d)]), std::abs(hi_[std::size_t(d)] - c[std::size_t(d)])});
+    return r;
+  }
   Key key(const Vec3& p) const
   {
     // clamped far beyond any cell of a real input (as in for_pairs_within): the cast stays in range
@@ -86,6 +126,7 @@ private:
   }
   const std::vector<Vec3>& points_;
   double cell_;
+  Key lo_, hi_; // the range of occupied cells
   std::map<Key, std::vector<std::size_t> > cells_;
 };
 
@@ -97,15 +138,32 @@ class Input_edge_router
 public:
   Input_edge_router(const InputGeometry& input, double noise_floor_radians)
     : input_(input), points_(input.input_points), h_(input.mean_edge_length), floor_(noise_floor_radians),
-      cells_(input.input_points, input.mean_edge_length)
+      cells_(input.input_points, input.mean_edge_length),
+      wide_cells_(input.input_points, Valley_tuning::route_wide_cell_edges * input.mean_edge_length),
+      edge_length_(input.input_points.size(), input.mean_edge_length)
   {
+    for(std::size_t v = 0; v < points_.size(); ++v) {
+      double sum = 0.;
+      int n = 0;
+      for(int j : stiffness_column(input_, v))
+        if(std::size_t(j) != v) { sum += (points_[std::size_t(j)] - points_[v]).norm(); ++n; }
+      if(n > 0) edge_length_[v] = sum / n;
+    }
   }
 
+  // A line moved onto input edges: its points and the input vertices among them (an end of the line that
+  // lies inside an input edge starts the route there, on that edge).
+  struct Route
+  {
+    std::vector<Vec3> points; // empty: no route
+    std::vector<std::size_t> vertices;
+  };
+
   // Each line moved onto its route where it has one (`route()`), else as it is. A line whose route runs for
-  // `route_redundant_share` of its length or more on the edges of earlier routes is dropped (its crease is a
-  // line already), and a route that shares less with them is not taken (no segment is repeated). An end
-  // that several lines share (a junction) stays where it is, joined to the route by a segment, so that
-  // they still meet.
+  // `route_redundant_share` of its length or more on the segments of earlier routes is dropped (its crease
+  // is a line already); of a route that shares less with them, the runs off them are taken (no segment is
+  // repeated). An end that several lines share (a junction) stays where it is, joined to the route by a
+  // segment, so that they still meet.
   std::vector<std::vector<Vec3> > operator()(const std::vector<std::vector<Vec3> >& lines) const
   {
     std::map<std::array<double, 3>, int> ends;
@@ -114,68 +172,97 @@ public:
         for(const Vec3* p : {&l.front(), &l.back()}) ++ends[{p->x(), p->y(), p->z()}];
     auto is_junction = [&](const Vec3& p) { const auto it = ends.find({p.x(), p.y(), p.z()}); return it != ends.end() && it->second > 1; };
 
-    std::set<Edge> used;
+    typedef std::array<double, 6> Segment; // its end points, the lesser first
+    auto segment = [](const Vec3& p, const Vec3& q) {
+      const std::array<double, 3> a{p.x(), p.y(), p.z()}, b{q.x(), q.y(), q.z()};
+      const auto& lo = (std::min)(a, b);
+      const auto& hi = (std::max)(a, b);
+      return Segment{lo[0], lo[1], lo[2], hi[0], hi[1], hi[2]};
+    };
+    std::set<Segment> used; // by the routes taken
     std::vector<std::vector<Vec3> > out;
     out.reserve(lines.size());
     for(const auto& l : lines) {
-      const std::vector<std::size_t> path = route(l);
-      const std::vector<Edge> edges = edges_of(path);
+      Route r = route(l);
       double on_used = 0., total = 0.;
-      for(const auto& e : edges) {
-        const double length = (points_[e.second] - points_[e.first]).norm();
+      for(std::size_t k = 0; k + 1 < r.points.size(); ++k) {
+        const double length = (r.points[k + 1] - r.points[k]).norm();
         total += length;
-        if(used.count(e)) on_used += length;
+        if(used.count(segment(r.points[k], r.points[k + 1]))) on_used += length;
       }
       if(on_used >= Valley_tuning::route_redundant_share * total && total > 0) continue; // its crease is a line already
-      if(path.empty() || on_used > 0) {
+      if(r.points.empty()) {
         out.push_back(l);
         continue;
       }
-      used.insert(edges.begin(), edges.end());
-      std::vector<Vec3> moved;
-      if(is_junction(l.front()) && points_[path.front()] != l.front()) moved.push_back(l.front());
-      for(std::size_t v : path) moved.push_back(points_[v]);
-      if(is_junction(l.back()) && points_[path.back()] != l.back()) moved.push_back(l.back());
-      out.push_back(std::move(moved));
+      // the runs of the route off the earlier routes, a junction's end joined to the run that reaches it
+      const bool to_front = is_junction(l.front()) && r.points.front() != l.front();
+      const bool to_back = is_junction(l.back()) && r.points.back() != l.back();
+      if(to_front) r.points.insert(r.points.begin(), l.front());
+      if(to_back) r.points.push_back(l.back());
+      std::vector<Vec3> run;
+      for(std::size_t k = 0; k + 1 < r.points.size(); ++k) {
+        const bool joins = (to_front && k == 0) || (to_back && k + 2 == r.points.size()); // kept: the lines meet there
+        if(!used.insert(segment(r.points[k], r.points[k + 1])).second && !joins) {
+          if(run.size() >= 2) out.push_back(std::move(run));
+          run.clear();
+          continue;
+        }
+        if(run.empty()) run.push_back(r.points[k]);
+        run.push_back(r.points[k + 1]);
+      }
+      if(run.size() >= 2) out.push_back(std::move(run));
     }
     return out;
   }
 
   // The route of line l: the chain of input edges of least cost between its ends, within
-  // `route_corridor_edges` mean input edges of it (a closed line in two halves), each edge costing its
-  // length times 1 + `route_offset_weight` × (its midpoint's distance from l in mean edges)², less
-  // `route_bend_discount` times the share of `route_crease_degrees` its dihedral angle reaches; a free end
-  // starts from any vertex within `route_end_edges` of it at `route_end_weight` times that distance. Empty
-  // unless the route is plainly a crease: at least `route_bent_share` of its length on edges that bend by
-  // `route_bent_floors` noise floors or more, at least `route_min_length_ratio` of l's length (no shortcut
-  // across a face), and no edge repeated once its backtracks are removed.
-  std::vector<std::size_t> route(const std::vector<Vec3>& l) const
+  // `route_corridor_edges` input edges of it (a closed line in two halves), each edge costing its
+  // length times 1 + `route_offset_weight` × (its midpoint's distance from l in input edges)², less
+  // `route_bend_discount` times the share of `route_crease_degrees` its dihedral angle reaches. A free end
+  // that lies inside an input edge starts there; a free end starts as well from any vertex within
+  // `route_end_edges` of it at `route_end_weight` times that distance. The unit is the input's edge length
+  // along l (`local_edge_length()`). No route unless it is plainly a crease: at least `route_bent_share` of
+  // its length on edges that bend by `route_bent_floors` noise floors or more, at least
+  // `route_min_length_ratio` of l's length (no shortcut across a face), and no edge repeated once its
+  // backtracks are removed.
+  Route route(const std::vector<Vec3>& l) const
   {
     if(l.size() < 2 || !(h_ > 0) || !(floor_ > 0)) return {};
     const bool closed = l.front() == l.back();
-    std::unordered_set<std::size_t> corridor;
-    for(const Vec3& p : l) cells_.for_each_within(p, Valley_tuning::route_corridor_edges * h_, [&](std::size_t v) { corridor.insert(v); });
+    Search search;
+    search.h = local_edge_length(l);
+    for(const Vec3& p : l) within(p, Valley_tuning::route_corridor_edges * search.h, [&](std::size_t v) { search.corridor.insert(v); });
     std::vector<std::vector<Vec3> > pieces;
     if(closed && l.size() > 3) {
       pieces.emplace_back(l.begin(), l.begin() + std::ptrdiff_t(l.size() / 2) + 1);
       pieces.emplace_back(l.begin() + std::ptrdiff_t(l.size() / 2), l.end());
-    } else pieces.push_back(l);
+    } else {
+      pieces.push_back(l);
+      search.ends[0] = end_on_edge(l.front(), search);
+      search.ends[1] = end_on_edge(l.back(), search);
+    }
 
     std::vector<std::size_t> path;
     for(std::size_t k = 0; k < pieces.size(); ++k) {
       const std::vector<Vec3>& piece = pieces[k];
       std::vector<std::pair<std::size_t, double> > sources, targets; // with the cost of starting or ending there
       if(!path.empty()) sources.emplace_back(path.back(), 0.);
-      else end_vertices(piece.front(), corridor, sources);
+      else end_vertices(piece.front(), search, 0, sources);
       if(closed && k + 1 == pieces.size() && !path.empty()) targets.emplace_back(path.front(), 0.);
-      else end_vertices(piece.back(), corridor, targets);
-      const std::vector<std::size_t> part = least_cost_path(piece, corridor, sources, targets);
+      else end_vertices(piece.back(), search, 1, targets);
+      const std::vector<std::size_t> part = least_cost_path(piece, search, sources, targets);
       if(part.empty()) return {};
       path.insert(path.end(), part.begin() + (path.empty() ? 0 : 1), part.end());
     }
     path = without_backtracks(path);
-    if(path.size() < 2 || !is_plainly_a_crease(path, l)) return {};
-    return path;
+    if(path.size() < 2 || !is_plainly_a_crease(path, l, search)) return {};
+    Route r;
+    for(std::size_t node : path) {
+      r.points.push_back(position(node, search));
+      if(node < points_.size()) r.vertices.push_back(node);
+    }
+    return r;
   }
 
   static constexpr std::size_t no_vertex() { return std::numeric_limits<std::size_t>::max(); }
@@ -199,31 +286,122 @@ public:
 private:
   typedef std::pair<std::size_t, std::size_t> Edge; // of input vertices, the smaller first
 
-  static std::vector<Edge> edges_of(const std::vector<std::size_t>& path)
+  // An end of a line inside the input edge (a, b); it is node number points_.size() + its index (0: the
+  // front, 1: the back) of the search.
+  struct End
   {
-    std::vector<Edge> edges;
-    for(std::size_t k = 0; k + 1 < path.size(); ++k) edges.emplace_back((std::min)(path[k], path[k + 1]), (std::max)(path[k], path[k + 1]));
-    return edges;
+    bool inside_edge = false;
+    Vec3 point;
+    std::size_t a = 0, b = 0;
+  };
+
+  // What one line's search reads: its unit, its corridor and its ends.
+  struct Search
+  {
+    double h = 0.;
+    std::unordered_set<std::size_t> corridor;
+    std::array<End, 2> ends;
+  };
+
+  Vec3 position(std::size_t node, const Search& s) const
+  {
+    return node < points_.size() ? points_[node] : s.ends[node - points_.size()].point;
   }
 
-  void end_vertices(const Vec3& p, const std::unordered_set<std::size_t>& corridor,
+  // The dihedral angle of the input edge a node pair runs on (an end's pair on the edge it lies inside).
+  double bend(std::size_t u, std::size_t v, const Search& s) const
+  {
+    if(u >= points_.size()) std::swap(u, v);
+    if(v >= points_.size()) {
+      const End& e = s.ends[v - points_.size()];
+      return edge_dihedral_angle(input_, e.a, e.b);
+    }
+    return edge_dihedral_angle(input_, u, v);
+  }
+
+  // p as an end inside an input edge near it, if it lies inside one (to rounding).
+  End end_on_edge(const Vec3& p, const Search& s) const
+  {
+    End e;
+    within(p, Valley_tuning::route_end_edges * s.h, [&](std::size_t v) {
+      if(e.inside_edge) return;
+      for(int j : stiffness_column(input_, v)) {
+        const std::size_t w = std::size_t(j);
+        if(w <= v || points_[w] == p || points_[v] == p) continue;
+        if(point_segment_distance(p, points_[v], points_[w]) <= Valley_tuning::route_on_edge_tolerance * h_) {
+          e.inside_edge = true;
+          e.point = p;
+          e.a = v;
+          e.b = w;
+          return;
+        }
+      }
+    });
+    return e;
+  }
+
+  // The input's edge length along l: the median, over points of l, of the mean length of the edges at the
+  // input vertex nearest to each, and at least the mean edge length (large faces of coarse input need a
+  // wider corridor than the mean edge gives).
+  double local_edge_length(const std::vector<Vec3>& l) const
+  {
+    const std::size_t step = (std::max)(std::size_t(1), l.size() / Valley_tuning::route_scale_samples);
+    std::vector<double> lengths;
+    for(std::size_t k = 0; k < l.size(); k += step) {
+      const std::size_t v = wide_cells_.nearest(l[k]);
+      if(v != no_vertex()) lengths.push_back(edge_length_[v]);
+    }
+    if(lengths.empty()) return h_;
+    std::nth_element(lengths.begin(), lengths.begin() + std::ptrdiff_t(lengths.size() / 2), lengths.end());
+    return (std::max)(h_, lengths[lengths.size() / 2]);
+  }
+
+  template <class F>
+  void within(const Vec3& p, double r, const F& f) const
+  {
+    (r > wide_cells_cell() ? wide_cells_ : cells_).for_each_within(p, r, f);
+  }
+  double wide_cells_cell() const { return Valley_tuning::route_wide_cell_edges * h_; }
+
+  // The nodes a route may start (end: 1, finish) at near p, with their cost: p itself where it lies inside
+  // an input edge, and the corridor's vertices within `route_end_edges` of p.
+  void end_vertices(const Vec3& p, const Search& s, std::size_t end,
                     std::vector<std::pair<std::size_t, double> >& out) const
   {
-    cells_.for_each_within(p, Valley_tuning::route_end_edges * h_, [&](std::size_t v) {
-      if(corridor.count(v)) out.emplace_back(v, Valley_tuning::route_end_weight * (points_[v] - p).norm());
+    if(s.ends[end].inside_edge) out.emplace_back(points_.size() + end, 0.);
+    within(p, Valley_tuning::route_end_edges * s.h, [&](std::size_t v) {
+      if(s.corridor.count(v)) out.emplace_back(v, Valley_tuning::route_end_weight * (points_[v] - p).norm());
     });
   }
 
-  double edge_cost(std::size_t u, std::size_t v, const std::vector<Vec3>& piece) const
+  double edge_cost(std::size_t u, std::size_t v, const std::vector<Vec3>& piece, const Search& s) const
   {
-    const double offset = distance_to_polyline(0.5 * (points_[u] + points_[v]), piece) / h_;
-    const double bend = (std::min)(1., edge_dihedral_angle(input_, u, v) / (Valley_tuning::route_crease_degrees * CGAL_PI / 180.));
-    return (points_[u] - points_[v]).norm() * (1. + Valley_tuning::route_offset_weight * offset * offset) *
-           (1. - Valley_tuning::route_bend_discount * bend);
+    const Vec3 pu = position(u, s), pv = position(v, s);
+    const double offset = distance_to_polyline(0.5 * (pu + pv), piece) / s.h;
+    const double bent = (std::min)(1., bend(u, v, s) / (Valley_tuning::route_crease_degrees * CGAL_PI / 180.));
+    return (pu - pv).norm() * (1. + Valley_tuning::route_offset_weight * offset * offset) *
+           (1. - Valley_tuning::route_bend_discount * bent);
+  }
+
+  // The nodes next to node v: its 1-ring in the corridor, and the ends inside an edge at v (an end's
+  // neighbours are the two vertices of its edge).
+  template <class F>
+  void for_each_neighbour(std::size_t v, const Search& s, const F& f) const
+  {
+    if(v >= points_.size()) {
+      const End& e = s.ends[v - points_.size()];
+      f(e.a);
+      f(e.b);
+      return;
+    }
+    for(int j : stiffness_column(input_, v)) // the 1-ring of v, and v itself
+      if(std::size_t(j) != v && s.corridor.count(std::size_t(j))) f(std::size_t(j));
+    for(std::size_t k = 0; k < 2; ++k)
+      if(s.ends[k].inside_edge && (s.ends[k].a == v || s.ends[k].b == v)) f(points_.size() + k);
   }
 
   // Dijkstra's shortest path inside the corridor from the sources to the target of least total cost.
-  std::vector<std::size_t> least_cost_path(const std::vector<Vec3>& piece, const std::unordered_set<std::size_t>& corridor,
+  std::vector<std::size_t> least_cost_path(const std::vector<Vec3>& piece, const Search& s,
                                            const std::vector<std::pair<std::size_t, double> >& sources,
                                            const std::vector<std::pair<std::size_t, double> >& targets) const
   {
@@ -241,16 +419,14 @@ private:
       const auto [d, v] = queue.top();
       queue.pop();
       if(d > best[v].first) continue;
-      for(int j : stiffness_column(input_, v)) { // the 1-ring of v, and v itself
-        const std::size_t u = std::size_t(j);
-        if(u == v || !corridor.count(u)) continue;
-        const double c = d + edge_cost(v, u, piece);
+      for_each_neighbour(v, s, [&](std::size_t u) {
+        const double c = d + edge_cost(v, u, piece, s);
         const auto it = best.find(u);
         if(it == best.end() || c < it->second.first) {
           best[u] = {c, v};
           queue.push({c, u});
         }
-      }
+      });
     }
     std::size_t end = no_vertex();
     double least = std::numeric_limits<double>::infinity();
@@ -271,16 +447,17 @@ private:
     return path;
   }
 
-  bool is_plainly_a_crease(const std::vector<std::size_t>& path, const std::vector<Vec3>& l) const
+  bool is_plainly_a_crease(const std::vector<std::size_t>& path, const std::vector<Vec3>& l, const Search& s) const
   {
-    std::vector<Edge> edges = edges_of(path);
+    std::vector<Edge> edges;
+    for(std::size_t k = 0; k + 1 < path.size(); ++k) edges.emplace_back((std::min)(path[k], path[k + 1]), (std::max)(path[k], path[k + 1]));
     std::sort(edges.begin(), edges.end());
     if(std::adjacent_find(edges.begin(), edges.end()) != edges.end()) return false;
     double bent = 0., total = 0.;
     for(std::size_t k = 0; k + 1 < path.size(); ++k) {
-      const double length = (points_[path[k + 1]] - points_[path[k]]).norm();
+      const double length = (position(path[k + 1], s) - position(path[k], s)).norm();
       total += length;
-      if(edge_dihedral_angle(input_, path[k], path[k + 1]) >= Valley_tuning::route_bent_floors * floor_) bent += length;
+      if(bend(path[k], path[k + 1], s) >= Valley_tuning::route_bent_floors * floor_) bent += length;
     }
     return total > 0 && bent >= Valley_tuning::route_bent_share * total &&
            total >= Valley_tuning::route_min_length_ratio * polyline_length(l);
@@ -289,7 +466,8 @@ private:
   const InputGeometry& input_;
   const std::vector<Vec3>& points_;
   double h_, floor_;
-  Vertex_cells cells_;
+  Vertex_cells cells_, wide_cells_;
+  std::vector<double> edge_length_; // at each input vertex, the mean length of its edges
 };
 
 // `lines` (in input coordinates, traced on a refinement of `input`) moved onto their routes on the input's

@@ -6,6 +6,8 @@
 #ifndef CGAL_FEATURE_LINES_INTERNAL_VALLEY_TUNING_H
 #define CGAL_FEATURE_LINES_INTERNAL_VALLEY_TUNING_H
 
+#include <cstddef>
+
 namespace CGAL {
 namespace Feature_lines {
 namespace internal {
@@ -103,12 +105,20 @@ struct Valley_tuning
   static constexpr double shallow_line_wide_disc_edges = 6.;
   static constexpr double shallow_line_min_concentration = 0.9;
 
-  // ---- routes on input edges, input_edge_routes.h (lengths in mean input edges)
+  // ---- routes on input edges, input_edge_routes.h (lengths in input edges along the line: the mean length
+  // of the edges at the input vertices nearest to it, at least the mean input edge)
   // A valley line of refined input is searched for a chain of input edges within this distance of it, from
-  // the vertices within `route_end_edges` of its ends (at `route_end_weight` times their distance from them).
+  // its ends where they lie inside an input edge and from the vertices within `route_end_edges` of them (at
+  // `route_end_weight` times their distance from them).
   static constexpr double route_corridor_edges = 1.5;
   static constexpr double route_end_edges = 1.5;
   static constexpr double route_end_weight = 2.;
+  // An end lies inside an input edge (where the refinement put a vertex) within this many mean input edges.
+  static constexpr double route_on_edge_tolerance = 1e-9;
+  // The unit along a line is measured at this many of its points; vertices farther than
+  // `route_wide_cell_edges` mean input edges are looked up in cells that wide.
+  static constexpr std::size_t route_scale_samples = 16;
+  static constexpr double route_wide_cell_edges = 4.;
   // An edge costs its length times 1 + this times (its midpoint's distance from the line)²: the chain keeps
   // to the line...
   static constexpr double route_offset_weight = 4.;
@@ -118,10 +128,11 @@ struct Valley_tuning
   static constexpr double route_crease_degrees = 60.;
   // The chain replaces the line only if it is plainly a crease: at least this share of its length on edges
   // that bend by `route_bent_floors` times the input's noise floor or more, and at least
-  // `route_min_length_ratio` of the line's length (a chain across a large face cuts the line short).
-  static constexpr double route_bent_share = 0.8;
+  // `route_min_length_ratio` of the line's length (a chain across a large face cuts the line short). The
+  // line runs on refined edges, which zigzag beside an input edge by up to 45°: up to √2 times as long.
+  static constexpr double route_bent_share = 0.6;
   static constexpr double route_bent_floors = 2.;
-  static constexpr double route_min_length_ratio = 0.9;
+  static constexpr double route_min_length_ratio = 0.7;
   // A line whose chain runs this share of its length on the chains of earlier lines is dropped.
   static constexpr double route_redundant_share = 0.5;
 };
