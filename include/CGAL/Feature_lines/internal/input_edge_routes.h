@@ -139,16 +139,8 @@ public:
   Input_edge_router(const InputGeometry& input, double noise_floor_radians)
     : input_(input), points_(input.input_points), h_(input.mean_edge_length), floor_(noise_floor_radians),
       cells_(input.input_points, input.mean_edge_length),
-      wide_cells_(input.input_points, Valley_tuning::route_wide_cell_edges * input.mean_edge_length),
-      edge_length_(input.input_points.size(), input.mean_edge_length)
+      wide_cells_(input.input_points, Valley_tuning::route_wide_cell_edges * input.mean_edge_length)
   {
-    for(std::size_t v = 0; v < points_.size(); ++v) {
-      double sum = 0.;
-      int n = 0;
-      for(int j : stiffness_column(input_, v))
-        if(std::size_t(j) != v) { sum += (points_[std::size_t(j)] - points_[v]).norm(); ++n; }
-      if(n > 0) edge_length_[v] = sum / n;
-    }
   }
 
   // A line moved onto input edges: its points and the input vertices among them (an end of the line that
@@ -349,19 +341,28 @@ private:
     std::vector<double> lengths;
     for(std::size_t k = 0; k < l.size(); k += step) {
       const std::size_t v = wide_cells_.nearest(l[k]);
-      if(v != no_vertex()) lengths.push_back(edge_length_[v]);
+      if(v != no_vertex()) lengths.push_back(mean_edge_length_at(v));
     }
     if(lengths.empty()) return h_;
     std::nth_element(lengths.begin(), lengths.begin() + std::ptrdiff_t(lengths.size() / 2), lengths.end());
     return (std::max)(h_, lengths[lengths.size() / 2]);
   }
 
+  // The mean length of the input edges at v (the mean input edge if it has none).
+  double mean_edge_length_at(std::size_t v) const
+  {
+    double sum = 0.;
+    int n = 0;
+    for(int j : stiffness_column(input_, v)) // the 1-ring of v, and v itself
+      if(std::size_t(j) != v) { sum += (points_[std::size_t(j)] - points_[v]).norm(); ++n; }
+    return n > 0 ? sum / n : h_;
+  }
+
   template <class F>
   void within(const Vec3& p, double r, const F& f) const
   {
-    (r > wide_cells_cell() ? wide_cells_ : cells_).for_each_within(p, r, f);
+    (r > Valley_tuning::route_wide_cell_edges * h_ ? wide_cells_ : cells_).for_each_within(p, r, f);
   }
-  double wide_cells_cell() const { return Valley_tuning::route_wide_cell_edges * h_; }
 
   // The nodes a route may start (end: 1, finish) at near p, with their cost: p itself where it lies inside
   // an input edge, and the corridor's vertices within `route_end_edges` of p.
@@ -467,7 +468,6 @@ private:
   const std::vector<Vec3>& points_;
   double h_, floor_;
   Vertex_cells cells_, wide_cells_;
-  std::vector<double> edge_length_; // at each input vertex, the mean length of its edges
 };
 
 // `lines` (in input coordinates, traced on a refinement of `input`) moved onto their routes on the input's

@@ -133,7 +133,7 @@ struct Valley_tuning
   static constexpr double route_bent_share = 0.6;
   static constexpr double route_bent_floors = 2.;
   static constexpr double route_min_length_ratio = 0.7;
-  // A line whose chain runs this share of its length on the chains of earlier lines is dropped.
+  // A line whose chain runs this share of its length on the segments of earlier chains is dropped.
   static constexpr double route_redundant_share = 0.5;
 };
 
