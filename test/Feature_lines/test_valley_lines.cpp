@@ -1,5 +1,6 @@
 // Valley-line extraction (§4): synthetic canyon functions z = 1 - exp(-d²/σ²) around known curves.
 #include <CGAL/Feature_lines/valley_lines.h>
+#include <CGAL/Feature_lines/internal/input_edge_growth.h>
 #include <CGAL/Feature_lines/internal/input_edge_routes.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -964,6 +965,94 @@ TEST(InputEdgeRoutes, NearestVertexOfTheCellsIsTheNearest)
   }
   const std::vector<FL::internal::Vec3> none;
   EXPECT_EQ(FL::internal::Vertex_cells(none, 1.).nearest(FL::internal::Vec3(0, 0, 0)), std::numeric_limits<std::size_t>::max());
+}
+
+// Continuations along input edges (input_edge_growth.h), on the folded grid of the routes above.
+namespace {
+
+struct Fold_case
+{
+  Mesh mesh;
+  Route_geometry geometry;
+  std::vector<std::size_t> fold; // the fold's vertices by y
+
+  explicit Fold_case(const Mesh& m) : mesh(m), geometry(mesh, get(CGAL::vertex_point, mesh))
+  {
+    for(std::size_t v = 0; v < geometry.input_points.size(); ++v)
+      if(geometry.input_points[v].x() == 0.5) fold.push_back(v);
+    std::sort(fold.begin(), fold.end(), [&](std::size_t u, std::size_t v) { return geometry.input_points[u].y() < geometry.input_points[v].y(); });
+  }
+  FL::internal::Vec3 at(std::size_t j) const { return geometry.input_points[fold[j]]; }
+  std::vector<FL::internal::Vec3> on_fold(std::size_t j0, std::size_t j1) const
+  {
+    std::vector<FL::internal::Vec3> l;
+    for(std::size_t j = j0; j <= j1; ++j) l.push_back(at(j));
+    return l;
+  }
+};
+
+Fold_case fold_case(double degrees)
+{
+  return Fold_case(test_meshes::to_mesh<Mesh>(
+      test_meshes::profiled_grid(12, 0.25, [degrees](double x) { return test_meshes::crease_height(x, degrees); }, 0.)));
+}
+
+} // namespace
+
+TEST(InputEdgeGrowth, APieceOfACreaseGoesOnToItsEnds)
+{
+  const Fold_case c = fold_case(60.);
+  ASSERT_EQ(c.fold.size(), 13u);
+  const double floor = 10. * M_PI / 180.;
+  const auto grown = FL::internal::grown_along_input_creases(c.geometry, {c.on_fold(4, 7)}, floor);
+  ASSERT_EQ(grown.size(), 1u);
+  EXPECT_EQ(grown[0], c.on_fold(0, 12)); // along the fold to the border, not onto the flat edges
+  // a noise floor of 35°: the fold's edges do not bend by 2 floors, the line stays as it is
+  EXPECT_EQ(FL::internal::grown_along_input_creases(c.geometry, {c.on_fold(4, 7)}, 35. * M_PI / 180.)[0], c.on_fold(4, 7));
+  // a line on an edge of a flat part has nothing to go on along
+  const auto& p = c.geometry.input_points;
+  std::size_t v0 = 0;
+  while(!(p[v0].x() < 0.25 && p[v0].y() > 0.4 && p[v0].y() < 0.6)) ++v0;
+  std::size_t v1 = v0;
+  for(int j : FL::internal::stiffness_column(c.geometry, v0))
+    if(std::size_t(j) != v0 && p[std::size_t(j)].x() < 0.35) v1 = std::size_t(j);
+  ASSERT_NE(v1, v0);
+  const std::vector<FL::internal::Vec3> flat{p[v0], p[v1]};
+  EXPECT_EQ(FL::internal::grown_along_input_creases(c.geometry, {flat}, floor)[0], flat);
+}
+
+TEST(InputEdgeGrowth, TwoPiecesOfACreaseBecomeOneLine)
+{
+  const Fold_case c = fold_case(60.);
+  const double floor = 10. * M_PI / 180.;
+  std::vector<FL::internal::Vec3> second = c.on_fold(7, 9);
+  std::reverse(second.begin(), second.end()); // either orientation
+  const auto grown = FL::internal::grown_along_input_creases(c.geometry, {c.on_fold(2, 4), second}, floor);
+  ASSERT_EQ(grown.size(), 1u);
+  std::vector<FL::internal::Vec3> line = grown[0];
+  if(line.front() != c.at(0)) std::reverse(line.begin(), line.end());
+  EXPECT_EQ(line, c.on_fold(0, 12));
+}
+
+TEST(InputEdgeGrowth, AnEndInsideAnInputEdgeGoesOnToItsFarVertex)
+{
+  const Fold_case c = fold_case(60.);
+  std::vector<FL::internal::Vec3> l = c.on_fold(4, 6);
+  l.push_back(0.5 * (c.at(6) + c.at(7)));
+  const auto grown = FL::internal::grown_along_input_creases(c.geometry, {l}, 10. * M_PI / 180.);
+  ASSERT_EQ(grown.size(), 1u);
+  EXPECT_EQ(grown[0], c.on_fold(0, 12));
+  // an end inside an edge off the fold (from its vertex 6 across a flat part) is not continued; the front is
+  const auto& p = c.geometry.input_points;
+  std::size_t off = c.fold[6];
+  for(int j : FL::internal::stiffness_column(c.geometry, c.fold[6]))
+    if(p[std::size_t(j)].x() != 0.5) off = std::size_t(j);
+  ASSERT_NE(off, c.fold[6]);
+  std::vector<FL::internal::Vec3> turning = c.on_fold(4, 6);
+  turning.push_back(0.5 * (c.at(6) + p[off]));
+  std::vector<FL::internal::Vec3> expected = c.on_fold(0, 6);
+  expected.push_back(turning.back());
+  EXPECT_EQ(FL::internal::grown_along_input_creases(c.geometry, {turning}, 10. * M_PI / 180.)[0], expected);
 }
 
 TEST(InputEdgeRoutes, BacktracksAreRemoved)

@@ -13,6 +13,7 @@
 #include <CGAL/Feature_lines/internal/Input_analysis.h>
 #include <CGAL/Feature_lines/internal/Refined_surface.h>
 #include <CGAL/Feature_lines/internal/huge_pages.h>
+#include <CGAL/Feature_lines/internal/input_edge_growth.h>
 #include <CGAL/Feature_lines/internal/input_edge_lines.h>
 #include <CGAL/Feature_lines/internal/input_edge_routes.h>
 #include <CGAL/Feature_lines/internal/pipeline_measure.h>
@@ -159,8 +160,10 @@ std::vector<std::vector<Vec3> > regime_lines(const Surface& surface, const Input
       valley.roi_median_fraction = roi_median_fraction(a, valley.noise_floor_radians);
     lines = extract_valley_polylines(surface.geometry(), z, valley);
     if constexpr(Surface::is_refined) // noisy refined input: the lines of creases moved onto their input edges
-      if(a.statistics.noise_floor_radians >= Regime_thresholds().clean_noise_floor_degrees * CGAL_PI / 180.)
+      if(a.statistics.noise_floor_radians >= Regime_thresholds().clean_noise_floor_degrees * CGAL_PI / 180.) {
         lines = routed_on_input_edges(input_core, lines, a.statistics.noise_floor_radians);
+        lines = grown_along_input_creases(input_core, std::move(lines), a.statistics.noise_floor_radians);
+      }
   }
   t.lines = Pipeline_timings::since(start);
   return lines;

@@ -135,6 +135,15 @@ struct Valley_tuning
   static constexpr double route_min_length_ratio = 0.7;
   // A line whose chain runs this share of its length on the segments of earlier chains is dropped.
   static constexpr double route_redundant_share = 0.5;
+
+  // ---- continuations along input edges, input_edge_growth.h
+  // A line on input edges goes on along the input edges that turn by at most `growth_turn_degrees` (degrees)
+  // from the edge before and bend by `growth_bent_floors` noise floors or more and by `growth_crease_share`
+  // of the line's median bend or more (a crease's angle varies along it by the noise, and a valley line is
+  // the evidence that it runs on).
+  static constexpr double growth_turn_degrees = 40.;
+  static constexpr double growth_bent_floors = 2.;
+  static constexpr double growth_crease_share = 0.5;
 };
 
 } // namespace internal
