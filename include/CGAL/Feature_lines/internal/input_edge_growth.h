@@ -49,31 +49,10 @@ public:
   {
     auto is_open = [&](std::size_t i) { return lines[i].size() >= 2 && lines[i].front() != lines[i].back(); };
     for(std::size_t i = 0; i < lines.size(); ++i) // the ends inside input edges first, so that ends meet at vertices
-      if(is_open(i)) {
-        const double least = least_bend(lines[i]);
-        for(int side = 0; side < 2; ++side) {
-          std::reverse(lines[i].begin(), lines[i].end());
-          const std::size_t far = far_end_of_half_edge(lines[i], least);
-          if(far != no_vertex()) lines[i].back() = points_[far];
-        }
-      }
-    std::map<std::size_t, int> appearances; // of each input vertex on the lines
-    std::set<std::size_t> on_lines;         // the input vertices of the input edges that lines run on
-    for(const auto& l : lines)
-      for(std::size_t k = 0; k < l.size(); ++k) {
-        const std::size_t v = vertex_at(l[k]);
-        ++appearances[v];
-        for(std::size_t n : {k - 1, k + 1})
-          if(n < l.size() && v != no_vertex() && adjacent(v, vertex_at(l[n]))) on_lines.insert(v);
-      }
-    appearances.erase(no_vertex());
+      if(is_open(i)) complete_half_edges(lines[i]);
+    std::set<std::size_t> on_lines;              // the input vertices of the input edges that lines run on
     std::map<std::size_t, std::size_t> free_end; // input vertex: the line that ends there, on no other line
-    for(std::size_t i = 0; i < lines.size(); ++i)
-      if(is_open(i))
-        for(const Vec3* p : {&lines[i].front(), &lines[i].back()}) {
-          const auto it = appearances.find(vertex_at(*p));
-          if(it != appearances.end() && it->second == 1) free_end[it->first] = i;
-        }
+    find_line_vertices(lines, on_lines, free_end);
 
     std::vector<bool> merged_away(lines.size(), false);
     std::vector<std::pair<std::size_t, bool> > todo; // a line and whether its back is grown, last first
@@ -142,6 +121,38 @@ private:
     for(int j : stiffness_column(input_, a))
       if(std::size_t(j) == b && b != a) return true;
     return false;
+  }
+
+  // Each end of l inside an input edge moved to the edge's far vertex, where `far_end_of_half_edge()` has one.
+  void complete_half_edges(std::vector<Vec3>& l) const
+  {
+    const double least = least_bend(l);
+    for(int side = 0; side < 2; ++side) {
+      std::reverse(l.begin(), l.end());
+      const std::size_t far = far_end_of_half_edge(l, least);
+      if(far != no_vertex()) l.back() = points_[far];
+    }
+  }
+
+  // The input vertices of the input edges that `lines` run on, and those where one line ends and no other
+  // passes (its free ends), with the line.
+  void find_line_vertices(const std::vector<std::vector<Vec3> >& lines, std::set<std::size_t>& on_lines,
+                          std::map<std::size_t, std::size_t>& free_end) const
+  {
+    std::map<std::size_t, int> appearances; // of each input vertex on the lines
+    for(const auto& l : lines)
+      for(std::size_t k = 0; k < l.size(); ++k) {
+        const std::size_t v = vertex_at(l[k]);
+        ++appearances[v];
+        for(std::size_t n : {k - 1, k + 1})
+          if(n < l.size() && adjacent(v, vertex_at(l[n]))) on_lines.insert(v);
+      }
+    for(std::size_t i = 0; i < lines.size(); ++i)
+      if(lines[i].size() >= 2 && lines[i].front() != lines[i].back())
+        for(const Vec3* p : {&lines[i].front(), &lines[i].back()}) {
+          const std::size_t v = vertex_at(*p);
+          if(v != no_vertex() && appearances[v] == 1) free_end[v] = i;
+        }
   }
 
   // The median dihedral angle of the input edges l runs on (0 if none).
