@@ -11,7 +11,8 @@
 
 #include <CGAL/Feature_lines/internal/Discrete_geometry.h>
 #include <CGAL/Feature_lines/internal/dihedral_angles.h>
-#include <CGAL/Feature_lines/internal/redundant_lines.h>
+#include <CGAL/Feature_lines/internal/input_edge_routes.h>
+#include <CGAL/Feature_lines/internal/order_statistics.h>
 #include <CGAL/Feature_lines/internal/Surface_geometry.h>
 #include <CGAL/Feature_lines/internal/valley_tuning.h>
 
@@ -47,9 +48,8 @@ public:
   // reaches a free end of a line that goes on in its direction (within `growth_turn_degrees`), the two are one.
   std::vector<std::vector<Vec3> > operator()(std::vector<std::vector<Vec3> > lines) const
   {
-    auto is_open = [&](std::size_t i) { return lines[i].size() >= 2 && lines[i].front() != lines[i].back(); };
-    for(std::size_t i = 0; i < lines.size(); ++i) // the ends inside input edges first, so that ends meet at vertices
-      if(is_open(i)) complete_half_edges(lines[i]);
+    for(auto& l : lines) // the ends inside input edges first, so that ends meet at vertices
+      if(is_open(l)) complete_half_edges(l);
     std::set<std::size_t> on_lines;              // the input vertices of the input edges that lines run on
     std::map<std::size_t, std::size_t> free_end; // input vertex: the line that ends there, on no other line
     find_line_vertices(lines, on_lines, free_end);
@@ -63,7 +63,7 @@ public:
     while(!todo.empty()) {
       const auto [i, back] = todo.back();
       todo.pop_back();
-      if(merged_away[i] || !is_open(i)) continue;
+      if(merged_away[i] || !is_open(lines[i])) continue;
       std::vector<Vec3>& l = lines[i];
       if(!back) std::reverse(l.begin(), l.end()); // grown at its back
       const std::size_t end_vertex = vertex_at(l.back());
@@ -115,6 +115,8 @@ private:
     return it == vertex_of_.end() ? no_vertex() : it->second;
   }
 
+  static bool is_open(const std::vector<Vec3>& l) { return l.size() >= 2 && l.front() != l.back(); }
+
   bool adjacent(std::size_t a, std::size_t b) const
   {
     if(a == no_vertex() || b == no_vertex()) return false;
@@ -148,7 +150,7 @@ private:
           if(n < l.size() && adjacent(v, vertex_at(l[n]))) on_lines.insert(v);
       }
     for(std::size_t i = 0; i < lines.size(); ++i)
-      if(lines[i].size() >= 2 && lines[i].front() != lines[i].back())
+      if(is_open(lines[i]))
         for(const Vec3* p : {&lines[i].front(), &lines[i].back()}) {
           const std::size_t v = vertex_at(*p);
           if(v != no_vertex() && appearances[v] == 1) free_end[v] = i;
@@ -163,9 +165,7 @@ private:
       const std::size_t a = vertex_at(l[k]), b = vertex_at(l[k + 1]);
       if(a != no_vertex() && b != no_vertex() && adjacent(a, b)) bends.push_back(edge_dihedral_angle(input_, a, b));
     }
-    if(bends.empty()) return 0.;
-    std::nth_element(bends.begin(), bends.begin() + std::ptrdiff_t(bends.size() / 2), bends.end());
-    return bends[bends.size() / 2];
+    return median_in_place(bends);
   }
 
   // The least bend of the input edges that continue l: `growth_bent_floors` noise floors and
@@ -184,8 +184,7 @@ private:
     if(before == no_vertex() || prev == no_vertex()) return no_vertex();
     for(int j : stiffness_column(input_, prev)) {
       const std::size_t w = std::size_t(j);
-      if(w != prev && point_segment_distance(l.back(), points_[prev], points_[w]) <=
-                          Valley_tuning::route_on_edge_tolerance * input_.mean_edge_length)
+      if(w != prev && lies_on_input_edge(l.back(), points_[prev], points_[w], input_.mean_edge_length))
         return edge_dihedral_angle(input_, prev, w) >= least && turns_within(points_[prev] - points_[before], points_[w] - points_[prev], min_cos())
                    ? w
                    : no_vertex();

@@ -11,6 +11,7 @@
 
 #include <CGAL/Feature_lines/internal/Discrete_geometry.h>
 #include <CGAL/Feature_lines/internal/dihedral_angles.h>
+#include <CGAL/Feature_lines/internal/order_statistics.h>
 #include <CGAL/Feature_lines/internal/redundant_lines.h>
 #include <CGAL/Feature_lines/internal/Surface_geometry.h>
 #include <CGAL/Feature_lines/internal/valley_tuning.h>
@@ -35,6 +36,13 @@
 namespace CGAL {
 namespace Feature_lines {
 namespace internal {
+
+// Whether p lies on the input edge (a, b) to rounding (`route_on_edge_tolerance` input edges of mean length
+// `mean_edge`): where the refinement puts its vertices, and the lines of refined input start and end.
+inline bool lies_on_input_edge(const Vec3& p, const Vec3& a, const Vec3& b, double mean_edge)
+{
+  return point_segment_distance(p, a, b) <= Valley_tuning::route_on_edge_tolerance * mean_edge;
+}
 
 // Distance from p to the polyline l (to its one point if it has one).
 inline double distance_to_polyline(const Vec3& p, const std::vector<Vec3>& l)
@@ -320,7 +328,7 @@ private:
       for(int j : stiffness_column(input_, v)) {
         const std::size_t w = std::size_t(j);
         if(w <= v || points_[w] == p || points_[v] == p) continue;
-        if(point_segment_distance(p, points_[v], points_[w]) <= Valley_tuning::route_on_edge_tolerance * h_) {
+        if(lies_on_input_edge(p, points_[v], points_[w], h_)) {
           e.inside_edge = true;
           e.point = p;
           e.a = v;
@@ -343,9 +351,7 @@ private:
       const std::size_t v = wide_cells_.nearest(l[k]);
       if(v != no_vertex()) lengths.push_back(mean_edge_length_at(v));
     }
-    if(lengths.empty()) return h_;
-    std::nth_element(lengths.begin(), lengths.begin() + std::ptrdiff_t(lengths.size() / 2), lengths.end());
-    return (std::max)(h_, lengths[lengths.size() / 2]);
+    return (std::max)(h_, median_in_place(lengths, h_));
   }
 
   // The mean length of the input edges at v (the mean input edge if it has none).
