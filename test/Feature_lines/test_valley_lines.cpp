@@ -888,6 +888,9 @@ TEST(ValleyLines, BadParametersThrow)
 namespace {
 
 using Route_geometry = FL::internal::Discrete_geometry<Mesh>;
+// the bent floors of the routes on input subdivided once and twice
+constexpr double once = FL::internal::Valley_tuning::crease_bent_floors(1);
+constexpr double deep = FL::internal::Valley_tuning::crease_bent_floors(2);
 
 std::vector<FL::internal::Vec3> line_beside(double x, double y0, double y1, double step)
 {
@@ -903,7 +906,7 @@ TEST(InputEdgeRoutes, ALineBesideACreaseMovesOntoItsInputEdges)
   const Mesh m = test_meshes::to_mesh<Mesh>(test_meshes::profiled_grid(12, 0.25, [](double x) { return -std::abs(x - 0.5); }, 0.));
   const Route_geometry g(m, get(CGAL::vertex_point, m));
   const double h = g.mean_edge_length, floor = 10. * M_PI / 180.;
-  const FL::internal::Input_edge_router<Route_geometry> router(g, floor);
+  const FL::internal::Input_edge_router<Route_geometry> router(g, floor, once);
   // beside the fold by a third of an edge: the route runs on the fold's vertices, end to end
   const std::vector<std::size_t> path = router.route(line_beside(0.5 + 0.3 * h, 0.05, 0.95, 0.25 * h)).vertices;
   ASSERT_GE(path.size(), 8u);
@@ -912,14 +915,18 @@ TEST(InputEdgeRoutes, ALineBesideACreaseMovesOntoItsInputEdges)
   EXPECT_GT(g.input_points[path.back()].y(), 0.95 - 1.5 * h);
   // on a flat part there is no crease to move onto
   EXPECT_TRUE(router.route(line_beside(0.2 + 0.3 * h, 0.05, 0.95, 0.25 * h)).points.empty());
-  // nor with the noise floor of a mesh whose every edge bends as much as the fold (2 floors: 100° > 90°)
-  EXPECT_TRUE(FL::internal::Input_edge_router<Route_geometry>(g, 50. * M_PI / 180.).route(line_beside(0.5 + 0.3 * h, 0.05, 0.95, 0.25 * h)).points.empty());
+  // nor with the noise floor of a mesh whose every edge bends as much as the fold, subdivided once (2 floors:
+  // 100° > 90°); subdivided twice, 1.5 floors (75°) take the fold
+  const auto beside = line_beside(0.5 + 0.3 * h, 0.05, 0.95, 0.25 * h);
+  const double high_floor = 50. * M_PI / 180.;
+  EXPECT_TRUE(FL::internal::Input_edge_router<Route_geometry>(g, high_floor, once).route(beside).points.empty());
+  EXPECT_FALSE(FL::internal::Input_edge_router<Route_geometry>(g, high_floor, deep).route(beside).points.empty());
 
   // Two lines along the fold that meet at a point beside it (a junction), a third on top of the first and a
   // line on the flat part: the first two move, meeting where they met; the third is dropped; the last stays.
   const auto a = line_beside(0.5 + 0.3 * h, 0.05, 0.5, 0.25 * h), b = line_beside(0.5 + 0.3 * h, a.back().y(), 0.95, 0.25 * h);
   const auto c = line_beside(0.5 - 0.2 * h, 0.05, 0.5, 0.25 * h), flat = line_beside(0.2, 0.05, 0.95, 0.25 * h);
-  const std::vector<std::vector<FL::internal::Vec3> > moved = FL::internal::routed_on_input_edges(g, {a, b, c, flat}, floor);
+  const std::vector<std::vector<FL::internal::Vec3> > moved = FL::internal::routed_on_input_edges(g, {a, b, c, flat}, floor, 1);
   ASSERT_EQ(moved.size(), 3u);
   EXPECT_EQ(moved[0].back(), a.back());
   EXPECT_EQ(moved[1].front(), a.back());
@@ -942,7 +949,7 @@ TEST(InputEdgeRoutes, AnEndInsideAnInputEdgeStartsTheRouteThere)
   const auto fold = [&](std::size_t j) { return g.input_points[on_fold[j]]; };
   const FL::internal::Vec3 a = 0.5 * (fold(5) + fold(6)), b = 0.5 * (fold(6) + fold(7));
   const FL::internal::Vec3 beside(0.5 + 0.2 * g.mean_edge_length, fold(6).y(), -0.2 * g.mean_edge_length);
-  const auto route = FL::internal::Input_edge_router<Route_geometry>(g, 10. * M_PI / 180.).route({a, beside, b});
+  const auto route = FL::internal::Input_edge_router<Route_geometry>(g, 10. * M_PI / 180., once).route({a, beside, b});
   ASSERT_EQ(route.points.size(), 3u);
   EXPECT_EQ(route.points.front(), a);
   EXPECT_EQ(route.points.back(), b);
@@ -1004,11 +1011,14 @@ TEST(InputEdgeGrowth, APieceOfACreaseGoesOnToItsEnds)
   const Fold_case c = fold_case(60.);
   ASSERT_EQ(c.fold.size(), 13u);
   const double floor = 10. * M_PI / 180.;
-  const auto grown = FL::internal::grown_along_input_creases(c.geometry, {c.on_fold(4, 7)}, floor);
+  const auto grown = FL::internal::grown_along_input_creases(c.geometry, {c.on_fold(4, 7)}, floor, 1);
   ASSERT_EQ(grown.size(), 1u);
   EXPECT_EQ(grown[0], c.on_fold(0, 12)); // along the fold to the border, not onto the flat edges
-  // a noise floor of 35°: the fold's edges do not bend by 2 floors, the line stays as it is
-  EXPECT_EQ(FL::internal::grown_along_input_creases(c.geometry, {c.on_fold(4, 7)}, 35. * M_PI / 180.)[0], c.on_fold(4, 7));
+  // a noise floor of 35°: the fold's edges do not bend by 2 floors, the line of input subdivided once stays as
+  // it is; subdivided twice, 1.5 floors (52.5°) take them
+  const double high_floor = 35. * M_PI / 180.;
+  EXPECT_EQ(FL::internal::grown_along_input_creases(c.geometry, {c.on_fold(4, 7)}, high_floor, 1)[0], c.on_fold(4, 7));
+  EXPECT_EQ(FL::internal::grown_along_input_creases(c.geometry, {c.on_fold(4, 7)}, high_floor, 2)[0], c.on_fold(0, 12));
   // a line on an edge of a flat part has nothing to go on along
   const auto& p = c.geometry.input_points;
   std::size_t v0 = 0;
@@ -1018,7 +1028,7 @@ TEST(InputEdgeGrowth, APieceOfACreaseGoesOnToItsEnds)
     if(std::size_t(j) != v0 && p[std::size_t(j)].x() < 0.35) v1 = std::size_t(j);
   ASSERT_NE(v1, v0);
   const std::vector<FL::internal::Vec3> flat{p[v0], p[v1]};
-  EXPECT_EQ(FL::internal::grown_along_input_creases(c.geometry, {flat}, floor)[0], flat);
+  EXPECT_EQ(FL::internal::grown_along_input_creases(c.geometry, {flat}, floor, 1)[0], flat);
 }
 
 TEST(InputEdgeGrowth, TwoPiecesOfACreaseBecomeOneLine)
@@ -1027,7 +1037,7 @@ TEST(InputEdgeGrowth, TwoPiecesOfACreaseBecomeOneLine)
   const double floor = 10. * M_PI / 180.;
   std::vector<FL::internal::Vec3> second = c.on_fold(7, 9);
   std::reverse(second.begin(), second.end()); // either orientation
-  const auto grown = FL::internal::grown_along_input_creases(c.geometry, {c.on_fold(2, 4), second}, floor);
+  const auto grown = FL::internal::grown_along_input_creases(c.geometry, {c.on_fold(2, 4), second}, floor, 1);
   ASSERT_EQ(grown.size(), 1u);
   std::vector<FL::internal::Vec3> line = grown[0];
   if(line.front() != c.at(0)) std::reverse(line.begin(), line.end());
@@ -1039,7 +1049,7 @@ TEST(InputEdgeGrowth, AnEndInsideAnInputEdgeGoesOnToItsFarVertex)
   const Fold_case c = fold_case(60.);
   std::vector<FL::internal::Vec3> l = c.on_fold(4, 6);
   l.push_back(0.5 * (c.at(6) + c.at(7)));
-  const auto grown = FL::internal::grown_along_input_creases(c.geometry, {l}, 10. * M_PI / 180.);
+  const auto grown = FL::internal::grown_along_input_creases(c.geometry, {l}, 10. * M_PI / 180., 1);
   ASSERT_EQ(grown.size(), 1u);
   EXPECT_EQ(grown[0], c.on_fold(0, 12));
   // an end inside an edge off the fold (from its vertex 6 across a flat part) is not continued; the front is
@@ -1052,7 +1062,7 @@ TEST(InputEdgeGrowth, AnEndInsideAnInputEdgeGoesOnToItsFarVertex)
   turning.push_back(0.5 * (c.at(6) + p[off]));
   std::vector<FL::internal::Vec3> expected = c.on_fold(0, 6);
   expected.push_back(turning.back());
-  EXPECT_EQ(FL::internal::grown_along_input_creases(c.geometry, {turning}, 10. * M_PI / 180.)[0], expected);
+  EXPECT_EQ(FL::internal::grown_along_input_creases(c.geometry, {turning}, 10. * M_PI / 180., 1)[0], expected);
 }
 
 TEST(InputEdgeRoutes, BacktracksAreRemoved)

@@ -36,8 +36,8 @@ template <class InputGeometry>
 class Input_edge_growth
 {
 public:
-  Input_edge_growth(const InputGeometry& input, double noise_floor_radians)
-    : input_(input), points_(input.input_points), floor_(noise_floor_radians)
+  Input_edge_growth(const InputGeometry& input, double noise_floor_radians, double bent_floors)
+    : input_(input), points_(input.input_points), floor_(noise_floor_radians), bent_floors_(bent_floors)
   {
     for(std::size_t v = 0; v < points_.size(); ++v) vertex_of_[key(points_[v])] = v;
   }
@@ -168,11 +168,11 @@ private:
     return median_in_place(bends);
   }
 
-  // The least bend of the input edges that continue l: `growth_bent_floors` noise floors and
+  // The least bend of the input edges that continue l: `bent_floors_` noise floors and
   // `growth_crease_share` of the line's median bend.
   double least_bend(const std::vector<Vec3>& l) const
   {
-    return (std::max)(Valley_tuning::growth_bent_floors * floor_, Valley_tuning::growth_crease_share * median_bend(l));
+    return (std::max)(bent_floors_ * floor_, Valley_tuning::growth_crease_share * median_bend(l));
   }
 
   // Where l's back lies inside an input edge that continues its last input edge (its first half is l's last
@@ -259,7 +259,7 @@ private:
 
   const InputGeometry& input_;
   const std::vector<Vec3>& points_;
-  double floor_;
+  double floor_, bent_floors_;
   std::map<Key, std::size_t> vertex_of_;
 };
 
@@ -267,10 +267,10 @@ private:
 // their creases on (`Input_edge_growth`).
 template <class InputGeometry>
 std::vector<std::vector<Vec3> > grown_along_input_creases(const InputGeometry& input, std::vector<std::vector<Vec3> > lines,
-                                                          double noise_floor_radians)
+                                                          double noise_floor_radians, int refinement_levels)
 {
   if(lines.empty() || input.input_points.empty() || !(noise_floor_radians > 0)) return lines;
-  return Input_edge_growth<InputGeometry>(input, noise_floor_radians)(std::move(lines));
+  return Input_edge_growth<InputGeometry>(input, noise_floor_radians, Valley_tuning::crease_bent_floors(refinement_levels))(std::move(lines));
 }
 
 } // namespace internal

@@ -144,8 +144,9 @@ template <class InputGeometry>
 class Input_edge_router
 {
 public:
-  Input_edge_router(const InputGeometry& input, double noise_floor_radians)
+  Input_edge_router(const InputGeometry& input, double noise_floor_radians, double bent_floors)
     : input_(input), points_(input.input_points), h_(input.mean_edge_length), floor_(noise_floor_radians),
+      least_bend_(bent_floors * noise_floor_radians),
       cells_(input.input_points, input.mean_edge_length),
       wide_cells_(input.input_points, Valley_tuning::route_wide_cell_edges * input.mean_edge_length)
   {
@@ -223,7 +224,7 @@ public:
   // that lies inside an input edge starts there; a free end starts as well from any vertex within
   // `route_end_edges` of it at `route_end_weight` times that distance. The unit is the input's edge length
   // along l (`local_edge_length()`). No route unless it is plainly a crease: at least `route_bent_share` of
-  // its length on edges that bend by `route_bent_floors` noise floors or more, at least
+  // its length on edges that bend by `least_bend_` (`Valley_tuning::crease_bent_floors()`) or more, at least
   // `route_min_length_ratio` of l's length (no shortcut across a face), and no edge repeated once its
   // backtracks are removed.
   Route route(const std::vector<Vec3>& l) const
@@ -464,7 +465,7 @@ private:
     for(std::size_t k = 0; k + 1 < path.size(); ++k) {
       const double length = (position(path[k + 1], s) - position(path[k], s)).norm();
       total += length;
-      if(bend(path[k], path[k + 1], s) >= Valley_tuning::route_bent_floors * floor_) bent += length;
+      if(bend(path[k], path[k + 1], s) >= least_bend_) bent += length;
     }
     return total > 0 && bent >= Valley_tuning::route_bent_share * total &&
            total >= Valley_tuning::route_min_length_ratio * polyline_length(l);
@@ -472,18 +473,18 @@ private:
 
   const InputGeometry& input_;
   const std::vector<Vec3>& points_;
-  double h_, floor_;
+  double h_, floor_, least_bend_;
   Vertex_cells cells_, wide_cells_;
 };
 
-// `lines` (in input coordinates, traced on a refinement of `input`) moved onto their routes on the input's
-// edges (`Input_edge_router`).
+// `lines` (in input coordinates, traced on `input` refined `refinement_levels` times) moved onto their routes on
+// the input's edges (`Input_edge_router`, with `Valley_tuning::crease_bent_floors()` for those levels).
 template <class InputGeometry>
 std::vector<std::vector<Vec3> > routed_on_input_edges(const InputGeometry& input, const std::vector<std::vector<Vec3> >& lines,
-                                                      double noise_floor_radians)
+                                                      double noise_floor_radians, int refinement_levels)
 {
   if(lines.empty() || input.input_points.empty() || !(input.mean_edge_length > 0)) return lines;
-  Input_edge_router<InputGeometry> router(input, noise_floor_radians);
+  Input_edge_router<InputGeometry> router(input, noise_floor_radians, Valley_tuning::crease_bent_floors(refinement_levels));
   return router(lines);
 }
 

@@ -161,8 +161,8 @@ std::vector<std::vector<Vec3> > regime_lines(const Surface& surface, const Input
     lines = extract_valley_polylines(surface.geometry(), z, valley);
     if constexpr(Surface::is_refined) // noisy refined input: the lines of creases moved onto their input edges
       if(a.statistics.noise_floor_radians >= Regime_thresholds().clean_noise_floor_degrees * CGAL_PI / 180.) {
-        lines = routed_on_input_edges(input_core, lines, a.statistics.noise_floor_radians);
-        lines = grown_along_input_creases(input_core, std::move(lines), a.statistics.noise_floor_radians);
+        lines = routed_on_input_edges(input_core, lines, a.statistics.noise_floor_radians, surface.levels());
+        lines = grown_along_input_creases(input_core, std::move(lines), a.statistics.noise_floor_radians, surface.levels());
       }
   }
   t.lines = Pipeline_timings::since(start);

@@ -127,23 +127,34 @@ struct Valley_tuning
   static constexpr double route_bend_discount = 0.8;
   static constexpr double route_crease_degrees = 60.;
   // The chain replaces the line only if it is plainly a crease: at least this share of its length on edges
-  // that bend by `route_bent_floors` times the input's noise floor or more, and at least
+  // that bend by `crease_bent_floors()` times the input's noise floor or more, and at least
   // `route_min_length_ratio` of the line's length (a chain across a large face cuts the line short). The
   // line runs on refined edges, which zigzag beside an input edge by up to 45°: up to √2 times as long.
   static constexpr double route_bent_share = 0.6;
-  static constexpr double route_bent_floors = 2.;
   static constexpr double route_min_length_ratio = 0.7;
   // A line whose chain runs this share of its length on the segments of earlier chains is dropped.
   static constexpr double route_redundant_share = 0.5;
 
   // ---- continuations along input edges, input_edge_growth.h
   // A line on input edges goes on along the input edges that turn by at most `growth_turn_degrees` (degrees)
-  // from the edge before and bend by `growth_bent_floors` noise floors or more and by `growth_crease_share`
+  // from the edge before and bend by `crease_bent_floors()` noise floors or more and by `growth_crease_share`
   // of the line's median bend or more (a crease's angle varies along it by the noise, and a valley line is
   // the evidence that it runs on).
   static constexpr double growth_turn_degrees = 40.;
-  static constexpr double growth_bent_floors = 2.;
   static constexpr double growth_crease_share = 0.5;
+
+  // ---- what the routes and the continuations take for a crease's input edge
+  // An input edge that bends by this many noise floors or more, on input subdivided once...
+  static constexpr double crease_bent_floors_once = 2.;
+  // ...and this many where it is subdivided `deep_refinement_levels` times or more: an input edge is then 4
+  // or more refined edges long, and a valley line along it says more of where the crease runs (with one
+  // subdivision, 1.5 floors let the noise lines of heavily noised fine meshes onto input edges).
+  static constexpr double crease_bent_floors_deep = 1.5;
+  static constexpr int deep_refinement_levels = 2;
+  static constexpr double crease_bent_floors(int refinement_levels)
+  {
+    return refinement_levels >= deep_refinement_levels ? crease_bent_floors_deep : crease_bent_floors_once;
+  }
 };
 
 } // namespace internal
