@@ -10,6 +10,7 @@
 //   --contours-colours: run those also after the given meshes; --no-contours-colours: never;
 //   --contours-colours-only: only those; --bunny=PATH: the bunny (default FEATURE_LINES_DATA_DIR/meshes/bunny00.off).
 //   --cad=DIR: only the CAD-exact cases written by cad_cases.py into DIR (truth: the solids' creases).
+//   --no-ridges: no Ridges_3 column; --seed=N: the vertex noise drawn with seed N (default 1).
 #include "cad_case_files.h"
 #include "cad_meshes.h"
 #include "quality_metrics.h"
@@ -24,6 +25,7 @@
 #include <chrono>
 #include <cmath>
 #include <functional>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <iostream>
@@ -49,6 +51,7 @@ const double angles[] = {20., 30., 45., 60.};
 const double strength_fractions[] = {0., 0.05, 0.1, 0.2};
 std::map<std::string, double> knobs;
 bool with_ridges = true; // --no-ridges: skip the Ridges_3 rows (quicker comparisons of our settings)
+std::uint32_t noise_seed = 1; // --seed=N: another draw of the vertex noise (the tables are made with 1)
 
 double knob(const std::string& key, double fallback) { return knobs.count(key) ? knobs[key] : fallback; }
 
@@ -157,7 +160,7 @@ std::vector<Row> run_case(const std::string& name, const Mesh& clean, const qual
   std::vector<Row> rows;
   for(double sigma : sigmas) {
     Mesh noisy = clean;
-    if(sigma > 0.) quality::add_gaussian_noise(noisy, sigma, 1);
+    if(sigma > 0.) quality::add_gaussian_noise(noisy, sigma, noise_seed);
     const quality::Polylines t = quality::carry_polylines(chains, noisy);
     double best = 0., best_angle = 0.;
     for(double angle : sharp_angles) {
@@ -385,7 +388,7 @@ void run_contours_and_colour_edges(const std::string& bunny_path)
   };
   for(auto [level, sigma] : {std::make_pair(3, 0.), std::make_pair(5, 0.), std::make_pair(5, 0.2)}) {
     Mesh m = test_meshes::to_mesh<Mesh>(test_meshes::icosphere(level));
-    if(sigma > 0) quality::add_gaussian_noise(m, sigma, 1);
+    if(sigma > 0) quality::add_gaussian_noise(m, sigma, noise_seed);
     const quality::Point cam(0., -3.2, 2.4), o(0., 0., 0.);  // 4 radii from the centre
     const std::string noise = sigma > 0 ? ", noise .2" : "";
     contour_rows("sphere contour", m, "icosphere " + std::to_string(level) + noise + ", camera (0,-3.2,2.4)", cam,
@@ -454,6 +457,7 @@ int main(int argc, char** argv)
     if(a == "--contours-colours-only") { contours_colours = 1; creases = false; continue; }
     if(a.rfind("--bunny=", 0) == 0) { bunny = a.substr(8); continue; }
     if(a == "--no-ridges") { with_ridges = false; continue; }
+    if(a.rfind("--seed=", 0) == 0) { noise_seed = std::uint32_t(std::stoul(a.substr(7))); continue; }
     if(a.rfind("--cad=", 0) == 0) { cad_directory = a.substr(6); continue; }
     const std::size_t eq = a.find('=');
     if(eq != std::string::npos) knobs[a.substr(0, eq)] = std::stod(a.substr(eq + 1));
