@@ -12,6 +12,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -261,7 +262,25 @@ TEST(InputAnalysis, NoisyWellShapedCoarseMeshHasNoFoldTest)
   ASSERT_EQ(a.regime, I::Regime::NOISY_COARSE) << a;
   EXPECT_GE(a.statistics.face_quality_quartile, I::Regime_thresholds().thin_face_quality);
   EXPECT_EQ(a.min_fold, 0.);
-  EXPECT_EQ(a.statistics.crease_angle_degrees, I::Regime_thresholds().default_sharp_edge_angle_degrees);
+  // the bends spread from 0 as noise makes them: the crease angle is 1.5 noise floors, within [30°, 60°]
+  const I::Regime_thresholds th;
+  const double floor = a.statistics.noise_floor_radians * 180. / CGAL_PI;
+  EXPECT_DOUBLE_EQ(a.statistics.crease_angle_degrees,
+                   std::clamp(th.noisy_coarse_crease_floors * floor, th.default_sharp_edge_angle_degrees, th.noisy_coarse_max_crease_degrees));
+  EXPECT_GT(a.statistics.crease_angle_degrees, th.default_sharp_edge_angle_degrees) << a;
+  // under weak noise every edge is still a crease of about 41.8°: their median is not noise, the angle stays 30°
+  const I::Input_analysis weak = analyze(noisy(icosahedron, 0.05));
+  ASSERT_EQ(weak.regime, I::Regime::NOISY_COARSE) << weak;
+  EXPECT_EQ(weak.statistics.crease_angle_degrees, th.default_sharp_edge_angle_degrees);
+}
+
+TEST(InputAnalysis, BendsSpreadLikeNoiseWhereSomeLieBelowHalfTheirMedian)
+{
+  // a tenth or more of the angles below half the median (20.5°): noise on flat edges
+  EXPECT_TRUE(I::spreads_like_noise({5., 12., 20., 30., 41., 45., 50., 60., 70., 80.}, 41.));
+  // the creases of a polyhedron: all near their median
+  EXPECT_FALSE(I::spreads_like_noise({38., 39., 40., 41., 42., 43., 44., 45., 46., 47.}, 42.));
+  EXPECT_FALSE(I::spreads_like_noise({}, 0.));
 }
 
 TEST(InputAnalysis, MildlyNoisyModeratelyCoarseSphereIsRefined)

@@ -71,7 +71,10 @@ namespace Feature_lines {
  *     only run beside: there the lines are chains of input edges with a dihedral angle of at least this many degrees
  *     (and, under noise, in the canyon of z; see the user manual, "Architecture"). A negative value chooses it: on
  *     clean input the gap of the histogram of the input's dihedral angles, together with the edges of at least 12°
- *     that bend alone (no edge beside them bending alike, as the strips of a tessellated fillet do); else 30°. T(C)
+ *     that bend alone (no edge beside them bending alike, as the strips of a tessellated fillet do); on noisy coarse
+ *     meshes of well-shaped triangles 1.5 times the noise floor (the median dihedral angle), between 30° and 60°,
+ *     where a tenth of the edges or more bend by less than half of it (noise, not a polyhedron of creases); else
+ *     30°. T(C)
  *     does not filter lines on input edges. 0 traces valley lines on all meshes and leaves them where they are traced.}
  *     \cgalParamType{double at most 180} \cgalParamDefault{automatic (-1) with `Measure::NORMALS`, 0 otherwise} \cgalParamNEnd
  *   \cgalParamNBegin{contrast_threshold} \cgalParamDescription{as in `extract_valley_lines()`; the noise floor that turns

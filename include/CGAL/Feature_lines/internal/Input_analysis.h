@@ -123,6 +123,16 @@ struct Regime_thresholds
   double coarse_mean_edge_fraction = 0.07;
   double flipped_noise_floor_degrees = 30.;
   double thin_face_quality = 0.5;           // 1: equilateral, 0: degenerate
+  // The automatic crease angle of noisy coarse input with well-shaped triangles: at least
+  // `default_sharp_edge_angle_degrees`, and this many noise floors up to `noisy_coarse_max_crease_degrees`
+  // (an edge that bends less is as bent as the noise makes a flat one; with thin triangles the noise floor
+  // measures the normals that the noise flips, and the fold test selects instead). Only where at least
+  // `noise_spread_share` of the edges bend by less than half the noise floor: noise spreads the bends of
+  // flat edges from 0 (23–30% on the noisy coarse CAD meshes of the benchmark), while a polyhedron whose
+  // edges are all creases has its median at their angle and almost no edge below half of it.
+  double noisy_coarse_crease_floors = 1.5;
+  double noisy_coarse_max_crease_degrees = 60.;
+  double noise_spread_share = 0.1;
   double edge_fold_factor = 1.5;            // times the median fold of the input's edges
   double crease_fold_edges = 0.6;           // in mean edge lengths of the input
   double edge_canyon_z = 0.5;               // mean z inside an input edge below which it lies in the canyon
@@ -224,6 +234,15 @@ inline bool looks_clean(const std::vector<double>& angles, double median_degrees
   return double(flat) >= th.clean_flat_share * n || double(bent) < th.polyhedral_bent_share * n;
 }
 
+/// Whether at least `noise_spread_share` of the dihedral angles (degrees) lie below half their median: the
+/// median is then the noise's, not the angle of creases that most edges are (see `Regime_thresholds`).
+inline bool spreads_like_noise(const std::vector<double>& angles, double median_degrees,
+                               const Regime_thresholds& th = Regime_thresholds())
+{
+  const auto low = std::count_if(angles.begin(), angles.end(), [&](double a) { return a < 0.5 * median_degrees; });
+  return !angles.empty() && double(low) >= th.noise_spread_share * double(angles.size());
+}
+
 /// The crease angle of a clean mesh, in degrees: on a CAD tessellation the edges of flat and smoothly
 /// curved parts and the creases make separate clusters of dihedral angles. Of the stretches of
 /// unoccupied 1° bins below an occupied one, the gap is the one with the most empty bins, and the angle
@@ -311,8 +330,12 @@ Input_analysis analyze_input(const Mesh_statistics<Geometry>& statistics, const 
        g.mean_edge_length >= th.coarse_mean_edge_fraction * g.bbox_diagonal) {
       s.crease_angle_degrees = angle_degrees;
       s.face_quality_quartile = statistics.first_quartile_face_quality();
-      if(s.face_quality_quartile >= th.thin_face_quality) a.regime = Regime::NOISY_COARSE;
-      else {
+      if(s.face_quality_quartile >= th.thin_face_quality) {
+        a.regime = Regime::NOISY_COARSE;
+        if(automatic && spreads_like_noise(angles, s.noise_floor_radians / degree, th))
+          s.crease_angle_degrees = (std::max)(angle_degrees, (std::min)(th.noisy_coarse_max_crease_degrees,
+                                              th.noisy_coarse_crease_floors * s.noise_floor_radians / degree));
+      } else {
         a.regime = Regime::NOISY_COARSE_THIN;
         s.median_fold = statistics.median_edge_fold();
         a.min_fold = (std::min)(th.edge_fold_factor * s.median_fold, th.crease_fold_edges * g.mean_edge_length);
