@@ -128,8 +128,8 @@ struct Regime_thresholds
   // (an edge that bends less is as bent as the noise makes a flat one; with thin triangles the noise floor
   // measures the normals that the noise flips, and the fold test selects instead). Only where at least
   // `noise_spread_share` of the edges bend by less than half the noise floor: noise spreads the bends of
-  // flat edges from 0 (23–30% on the noisy coarse CAD meshes of the benchmark), while a polyhedron whose
-  // edges are all creases has its median at their angle and almost no edge below half of it.
+  // flat edges from 0, while a polyhedron whose edges are all creases has its median at their angle and
+  // almost no edge below half of it.
   double noisy_coarse_crease_floors = 1.5;
   double noisy_coarse_max_crease_degrees = 60.;
   double noise_spread_share = 0.1;

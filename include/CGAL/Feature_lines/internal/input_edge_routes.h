@@ -139,7 +139,7 @@ private:
 };
 
 // The routes of valley lines (in input coordinates) on the edges of `input`, whose noise floor (median
-// dihedral angle) is `noise_floor_radians`.
+// dihedral angle) is `noise_floor_radians`; a crease's edge bends by `bent_floors` noise floors or more.
 template <class InputGeometry>
 class Input_edge_router
 {
