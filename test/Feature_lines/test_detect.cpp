@@ -12,6 +12,9 @@
 #include <CGAL/boost/graph/generators.h>
 
 #include <gtest/gtest.h>
+#ifdef CGAL_LINKED_WITH_TBB
+#include <tbb/task_arena.h>
+#endif
 
 #include <algorithm>
 #include <cstdlib>
@@ -367,6 +370,29 @@ TEST(Detect, LowAngleCreaseUnderMildNoiseIsFoundAndARoundedEdgeIsNot)
   const auto on_bend = middle_line_cover(detect(b), half_width, half_width);
   EXPECT_EQ(on_bend.first, 0.);
 }
+
+#ifdef CGAL_LINKED_WITH_TBB
+// The contrast filter's discs, its chains and the routes on input edges run in parallel.
+TEST(Detect, NoisyRefinedInputGivesTheSameLinesWithOneAndTwoThreads)
+{
+  Mesh m = test_meshes::to_mesh<Mesh>(cad_meshes::irregular_cube().soup);
+  quality::add_gaussian_noise(m, 0.2, 1);
+  const FL::internal::Discrete_geometry<Mesh> g(m, get(CGAL::vertex_point, m));
+  const FL::internal::Mesh_statistics<decltype(g)> statistics(g);
+  const FL::internal::Input_analysis a = FL::internal::analyze_input(statistics, {});
+  ASSERT_EQ(a.regime, FL::internal::Regime::REFINED); // lines routed onto input edges
+  ASSERT_GE(statistics.median_dihedral_angle_radians() * 180. / CGAL_PI,
+            FL::internal::Valley_tuning::contrast_noise_floor_degrees); // the contrast filter is on
+  auto run = [&](int threads) {
+    Lines lines;
+    tbb::task_arena(threads).execute([&] { lines = detect(m); });
+    return lines;
+  };
+  const Lines one = run(1);
+  EXPECT_FALSE(one.empty());
+  EXPECT_EQ(one, run(2)); // bit for bit
+}
+#endif
 
 TEST(Detect, FandiskF1WithDefaults)
 {

@@ -544,7 +544,7 @@ std::vector<std::size_t> filtered_with_path(std::size_t from, const std::vector<
   }
   if(to < line.size()) vg.add_segment(last, line[to]);
   std::vector<std::size_t> sizes;
-  for(const auto& l : FL::internal::filtered_polylines(vg, 0., 0., 0.1, [](const std::vector<std::size_t>&) { return true; }, true))
+  for(const auto& l : FL::internal::filtered_polylines(vg, 0., 0., 0.1, FL::internal::Keep_all_chains(), true))
     sizes.push_back(l.size());
   std::sort(sizes.begin(), sizes.end());
   return sizes;

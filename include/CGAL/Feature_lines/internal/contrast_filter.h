@@ -12,6 +12,7 @@
 #include <CGAL/Feature_lines/internal/Discrete_geometry.h>
 #include <CGAL/Feature_lines/internal/dihedral_angles.h>
 #include <CGAL/Feature_lines/internal/order_statistics.h>
+#include <CGAL/Feature_lines/internal/parallel.h>
 #include <CGAL/Feature_lines/internal/valley_graph.h>
 #include <CGAL/Feature_lines/internal/valley_roi.h>
 #include <CGAL/Feature_lines/internal/valley_tuning.h>
@@ -30,12 +31,22 @@ namespace CGAL {
 namespace Feature_lines {
 namespace internal {
 
-// The work space of normal_jumps_radians, kept from one disc to the next.
-struct Disc_walk
+// Disc walks per parallel task (the samples of the surface's jump), and chains per task (the filter).
+constexpr std::ptrdiff_t contrast_discs_per_task = 32;
+
+// The visit marks of one disc walk at a time, kept from one disc to the next (one per thread).
+struct Disc_marks
 {
   std::vector<std::size_t> stamp, front;
   std::size_t tag = 0;
-  std::vector<Vec3> normal; // the vertex normals, computed once: the discs overlap
+};
+
+// The work space of normal_jumps_radians: the vertex normals, computed once (the discs overlap), and
+// the marks of a walk.
+struct Disc_walk
+{
+  std::vector<Vec3> normal;
+  Disc_marks marks;
 
   Disc_walk() = default;
   template <class Geometry>
@@ -44,9 +55,19 @@ struct Disc_walk
   template <class Geometry>
   void prepare(const Geometry& g)
   {
-    if(stamp.size() == g.number_of_vertices() && normal.size() == stamp.size()) return;
-    stamp.assign(g.number_of_vertices(), 0);
+    if(marks.stamp.size() == g.number_of_vertices() && normal.size() == marks.stamp.size()) return;
+    marks = fresh_marks(g.number_of_vertices());
     normal = g.vertex_normals();
+  }
+  // Marks for another thread's walks on the same mesh.
+  Disc_marks fresh_marks() const { return fresh_marks(normal.size()); }
+
+private:
+  static Disc_marks fresh_marks(std::size_t n)
+  {
+    Disc_marks m;
+    m.stamp.assign(n, 0);
+    return m;
   }
 };
 
@@ -56,9 +77,10 @@ struct Disc_walk
 // largest radius. Averaging over a disc, not one edge, keeps the slivers of CAD meshes, whose normals
 // noise flips, from counting. Infinite where a side is empty: the faces around i are wider than the
 // disc (the coarse parts of a graded mesh), and what cannot be measured does not count against a line.
+// `normal`: the vertex normals of g.
 template <class Geometry, std::size_t N>
-std::array<double, N> normal_jumps_radians(const Geometry& g, std::size_t i, const Vec3& across,
-                                           const std::array<double, N>& radii, Disc_walk& w)
+std::array<double, N> normal_jumps_radians(const Geometry& g, const std::vector<Vec3>& normal, std::size_t i,
+                                           const Vec3& across, const std::array<double, N>& radii, Disc_marks& w)
 {
   const double r_max = *std::max_element(radii.begin(), radii.end());
   std::array<std::array<Vec3, 2>, N> side;
@@ -70,7 +92,7 @@ std::array<double, N> normal_jumps_radians(const Geometry& g, std::size_t i, con
     const double s = (g.point(v) - g.point(i)).dot(across), d2 = (g.point(v) - g.point(i)).squaredNorm();
     for(std::size_t d = 0; d < N; ++d)
       if(d2 <= radii[d] * radii[d] && std::abs(s) > radii[d] * Valley_tuning::contrast_band_fraction)
-        side[d][s > 0] += g.ring_area[v] * w.normal[v];
+        side[d][s > 0] += g.ring_area[v] * normal[v];
     for(int j : stiffness_column(g, v)) // the 1-ring of v, and v itself, stamped already
       if(w.stamp[j] != w.tag && (g.point(j) - g.point(i)).squaredNorm() <= r_max * r_max) { w.stamp[j] = w.tag; w.front.push_back(std::size_t(j)); }
   }
@@ -84,14 +106,22 @@ std::array<double, N> normal_jumps_radians(const Geometry& g, std::size_t i, con
 
 // normal_jumps_radians for the one radius r.
 template <class Geometry>
-double normal_jump_radians(const Geometry& g, std::size_t i, const Vec3& across, double r, Disc_walk& w)
+double normal_jump_radians(const Geometry& g, const std::vector<Vec3>& normal, std::size_t i, const Vec3& across,
+                           double r, Disc_marks& m)
 {
-  return normal_jumps_radians<Geometry, 1>(g, i, across, {r}, w)[0];
+  return normal_jumps_radians<Geometry, 1>(g, normal, i, across, {r}, m)[0];
 }
 
-// The vertex nodes of chain c, each with the unit direction across c there (tangent to the surface).
+template <class Geometry>
+double normal_jump_radians(const Geometry& g, std::size_t i, const Vec3& across, double r, Disc_walk& w)
+{
+  return normal_jump_radians(g, w.normal, i, across, r, w.marks);
+}
+
+// The vertex nodes of chain c, each with the unit direction across c there (tangent to the surface;
+// `normal`: the vertex normals).
 inline std::vector<std::pair<std::size_t, Vec3> > directions_across(const Valley_graph& vg, const std::vector<std::size_t>& c,
-                                                                    const Disc_walk& w)
+                                                                    const std::vector<Vec3>& normal)
 {
   std::vector<std::pair<std::size_t, Vec3> > measured;
   for(std::size_t k = 0; k < c.size(); ++k) {
@@ -99,7 +129,7 @@ inline std::vector<std::pair<std::size_t, Vec3> > directions_across(const Valley
     if(a.support_size != 1) continue;
     const std::size_t i = a.support[0];
     const Vec3 tangent = vg.nodes[c[(std::min)(k + 1, c.size() - 1)]].point - vg.nodes[c[k > 0 ? k - 1 : 0]].point;
-    const Vec3 across = w.normal[i].cross(tangent);
+    const Vec3 across = normal[i].cross(tangent);
     if(across.squaredNorm() > 0.) measured.emplace_back(i, across.normalized());
   }
   return measured;
@@ -110,11 +140,11 @@ inline std::vector<std::pair<std::size_t, Vec3> > directions_across(const Valley
 // of the median with discs of radius r. True if no jump is measured with both.
 template <class Geometry>
 bool concentrates_jump(const Geometry& g, const Valley_graph& vg, const std::vector<std::size_t>& c, double r_small,
-                       double r, Disc_walk& w)
+                       double r, const std::vector<Vec3>& normal, Disc_marks& m)
 {
   std::vector<double> narrow, wide;
-  for(const auto& [i, across] : directions_across(vg, c, w)) {
-    const auto [a, b] = normal_jumps_radians<Geometry, 2>(g, i, across, {r_small, r}, w);
+  for(const auto& [i, across] : directions_across(vg, c, normal)) {
+    const auto [a, b] = normal_jumps_radians<Geometry, 2>(g, normal, i, across, {r_small, r}, m);
     if(std::isfinite(a) && std::isfinite(b)) {
       narrow.push_back(a);
       wide.push_back(b);
@@ -123,47 +153,63 @@ bool concentrates_jump(const Geometry& g, const Valley_graph& vg, const std::vec
   return narrow.empty() || median_in_place(narrow) >= Valley_tuning::shallow_line_min_concentration * median_in_place(wide);
 }
 
+template <class Geometry>
+bool concentrates_jump(const Geometry& g, const Valley_graph& vg, const std::vector<std::size_t>& c, double r_small,
+                       double r, Disc_walk& w)
+{
+  return concentrates_jump(g, vg, c, r_small, r, w.normal, w.marks);
+}
+
 // Whether chain c has a contrast of at least `min_radians`: the `contrast_percentile` of the normal jump
 // across it at its vertex nodes (a high quantile: the jump dips at the corners and ends of a true crease)
 // reaches it; true if no jump is measured. The jumps are measured in order along c until enough lie on
 // one side of `min_radians` to decide, so the answer is that of the percentile of all of them.
 template <class Geometry>
 bool reaches_contrast(const Geometry& g, const Valley_graph& vg, const std::vector<std::size_t>& c, double r,
-                      double min_radians, Disc_walk& w)
+                      double min_radians, const std::vector<Vec3>& normal, Disc_marks& m)
 {
-  const std::vector<std::pair<std::size_t, Vec3> > measured = directions_across(vg, c, w);
+  const std::vector<std::pair<std::size_t, Vec3> > measured = directions_across(vg, c, normal);
   const std::size_t n = measured.size();
   if(n == 0) return true;
   // The percentile is the q-th smallest jump (from 0): it reaches the minimum iff at most q jumps are below.
   const std::size_t q = (std::min)(n - 1, n * std::size_t(Valley_tuning::contrast_percentile) / 100);
   std::size_t below = 0, reaching = 0;
   for(const auto& [i, across] : measured) {
-    if(normal_jump_radians(g, i, across, r, w) < min_radians) {
+    if(normal_jump_radians(g, normal, i, across, r, m) < min_radians) {
       if(++below > q) return false;
     } else if(++reaching >= n - q) return true;
   }
   return true; // not reached: the last jump decides
 }
 
+template <class Geometry>
+bool reaches_contrast(const Geometry& g, const Valley_graph& vg, const std::vector<std::size_t>& c, double r,
+                      double min_radians, Disc_walk& w)
+{
+  return reaches_contrast(g, vg, c, r, min_radians, w.normal, w.marks);
+}
+
 // The samples of the surface's own contrast: the normal jumps of discs of radius r across the first edge of
-// every k-th vertex, k such that about `contrast_surface_samples` vertices are measured (those measured).
+// every k-th vertex, k such that about `contrast_surface_samples` vertices are measured (those measured, in
+// the order of the vertices; the discs are walked in parallel).
 template <class Geometry>
 std::vector<double> surface_jump_samples(const Geometry& g, double r, Disc_walk& w)
 {
   w.prepare(g);
   const std::size_t n = g.number_of_vertices(), step = (std::max)(std::size_t(1), n / Valley_tuning::contrast_surface_samples);
-  std::vector<double> jumps;
-  for(std::size_t i = 0; i < n; i += step)
+  std::vector<double> jump((n + step - 1) / step, std::numeric_limits<double>::infinity());
+  parallel_for_each_index_with(std::ptrdiff_t(jump.size()), contrast_discs_per_task, [&w] { return w.fresh_marks(); },
+                               [&](Disc_marks& m, std::ptrdiff_t k) {
+    const std::size_t i = std::size_t(k) * step;
     for(int j : stiffness_column(g, i)) {
       if(std::size_t(j) == i) continue;
       const Vec3 across = w.normal[i].cross(g.point(std::size_t(j)) - g.point(i));
-      if(across.squaredNorm() > 0.) {
-        const double jump = normal_jump_radians(g, i, across.normalized(), r, w);
-        if(std::isfinite(jump)) jumps.push_back(jump);
-      }
+      if(across.squaredNorm() > 0.) jump[std::size_t(k)] = normal_jump_radians(g, w.normal, i, across.normalized(), r, m);
       break;
     }
-  return jumps;
+  });
+  jump.erase(std::remove_if(jump.begin(), jump.end(), [](double x) { return !std::isfinite(x); }), jump.end());
+  return jump;
 }
 
 // The surface's own contrast in radians: the median of `surface_jump_samples()` that its noise and
@@ -199,8 +245,8 @@ double min_contrast_radians(const Geometry& g, double contrast_threshold, double
   return (std::min)(Valley_tuning::max_contrast_degrees * CGAL_PI / 180., contrast_threshold * unit);
 }
 
-// Whether a chain of `vg` passes the contrast filter (every chain does where its minimum,
-// `min_contrast_radians()` of `contrast_threshold` and `noise_floor_radians`, is 0) and, if its median z
+// Whether chains of `vg` pass the contrast filter (every chain does where its minimum,
+// `min_contrast_radians()` of `contrast_threshold` and `noise_floor_radians`, is 0) and, if their median z
 // is at least `shallow_z`, the shallow-line test (`concentrates_jump()`; none where it is infinite).
 // `h`: the mean edge length in g.point() units.
 template <class Geometry>
@@ -210,7 +256,7 @@ struct Contrast_filter
   const Valley_graph& vg;
   double radius, small_radius, wide_radius; // of the discs, in g.point() units
   double shallow_z;
-  mutable Disc_walk walk; // before min_radians, which prepares it
+  Disc_walk walk; // before min_radians, which prepares it
   double min_radians;
 
   Contrast_filter(const Geometry& g, const Valley_graph& vg, double contrast_threshold, double noise_floor_radians,
@@ -222,13 +268,23 @@ struct Contrast_filter
   {
     if(min_radians > 0 || std::isfinite(shallow_z)) walk.prepare(g);
   }
-  bool operator()(const std::vector<std::size_t>& c) const
+  // Whether each of `chains` passes; the chains are measured in parallel, each with its thread's marks.
+  std::vector<char> operator()(const std::vector<std::vector<std::size_t> >& chains) const
   {
-    if(min_radians > 0 && !reaches_contrast(g, vg, c, radius, min_radians, walk)) return false;
-    return !(std::isfinite(shallow_z) && shallow(c)) || concentrates_jump(g, vg, c, small_radius, wide_radius, walk);
+    std::vector<char> keep(chains.size(), 1);
+    if(!(min_radians > 0) && !std::isfinite(shallow_z)) return keep;
+    parallel_for_each_index_with(std::ptrdiff_t(chains.size()), 1, [this] { return walk.fresh_marks(); },
+                                 [&](Disc_marks& m, std::ptrdiff_t k) { keep[std::size_t(k)] = passes(chains[std::size_t(k)], m); });
+    return keep;
   }
 
 private:
+  bool passes(const std::vector<std::size_t>& c, Disc_marks& m) const
+  {
+    if(min_radians > 0 && !reaches_contrast(g, vg, c, radius, min_radians, walk.normal, m)) return false;
+    return !(std::isfinite(shallow_z) && shallow(c)) || concentrates_jump(g, vg, c, small_radius, wide_radius, walk.normal, m);
+  }
+
   bool shallow(const std::vector<std::size_t>& c) const
   {
     std::vector<double> z;

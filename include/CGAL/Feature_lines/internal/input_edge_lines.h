@@ -111,7 +111,7 @@ std::vector<std::vector<Vec3> > input_edge_lines(const InputGeometry& input, con
   }
   prune_spurs(vg, o.spur_length, samples.h);
   // No T(C) (see above), and every input edge that passed is kept: lines beside each other are distinct creases.
-  return filtered_polylines(vg, 0., o.gap_bridging, samples.h, [](const std::vector<std::size_t>&) { return true; }, false);
+  return filtered_polylines(vg, 0., o.gap_bridging, samples.h, Keep_all_chains(), false);
 }
 
 } // namespace internal

@@ -12,6 +12,7 @@
 #include <CGAL/Feature_lines/internal/Discrete_geometry.h>
 #include <CGAL/Feature_lines/internal/dihedral_angles.h>
 #include <CGAL/Feature_lines/internal/order_statistics.h>
+#include <CGAL/Feature_lines/internal/parallel.h>
 #include <CGAL/Feature_lines/internal/redundant_lines.h>
 #include <CGAL/Feature_lines/internal/Surface_geometry.h>
 #include <CGAL/Feature_lines/internal/valley_tuning.h>
@@ -180,11 +181,14 @@ public:
       const auto& hi = (std::max)(a, b);
       return Segment{lo[0], lo[1], lo[2], hi[0], hi[1], hi[2]};
     };
+    std::vector<Route> routes(lines.size()); // each line's own search: in parallel
+    parallel_for_each_task(std::ptrdiff_t(lines.size()), [&](std::ptrdiff_t k) { routes[std::size_t(k)] = route(lines[std::size_t(k)]); });
     std::set<Segment> used; // by the routes taken
     std::vector<std::vector<Vec3> > out;
     out.reserve(lines.size());
-    for(const auto& l : lines) {
-      Route r = route(l);
+    for(std::size_t i = 0; i < lines.size(); ++i) {
+      const std::vector<Vec3>& l = lines[i];
+      Route& r = routes[i];
       double on_used = 0., total = 0.;
       for(std::size_t k = 0; k + 1 < r.points.size(); ++k) {
         const double length = (r.points[k + 1] - r.points[k]).norm();

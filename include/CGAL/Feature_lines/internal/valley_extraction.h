@@ -91,7 +91,17 @@ inline double raised_roi_threshold(const std::vector<double>& z, const Valley_op
   return (std::max)(o.roi_threshold, o.roi_median_fraction * median_in_place(sample));
 }
 
-// The chains of vg with T(C) >= `saliency_threshold` that `keep` accepts, without the short lines beside
+// The Keep of filtered_polylines() that accepts every chain.
+struct Keep_all_chains
+{
+  std::vector<char> operator()(const std::vector<std::vector<std::size_t> >& chains) const
+  {
+    return std::vector<char>(chains.size(), 1);
+  }
+};
+
+// The chains of vg with T(C) >= `saliency_threshold` that `keep` accepts (`keep(chains)`: whether each is
+// kept, as `Keep_all_chains`), without the short lines beside
 // others where `drop_redundant` (valley lines: `redundant_lines.h`), re-chained (a junction left with two
 // lines becomes an inner point), joined across gaps of at most `gap_join_factor` × `gap_bridging` between
 // facing free ends (none if 0) and split at corners; `h`: the mean edge length of T(C) and of the gaps.
@@ -102,9 +112,13 @@ std::vector<std::vector<Vec3> > filtered_polylines(const Valley_graph& vg, doubl
 {
   Valley_graph kept = vg;
   for(auto& a : kept.adjacency) a.clear();
-  for(const auto& c : chain_polylines(vg))
-    if(saliency(vg, c, h) >= saliency_threshold && keep(c))
-      for(std::size_t k = 0; k + 1 < c.size(); ++k) kept.add_segment(c[k], c[k + 1]);
+  std::vector<std::vector<std::size_t> > salient;
+  for(auto& c : chain_polylines(vg))
+    if(saliency(vg, c, h) >= saliency_threshold) salient.push_back(std::move(c));
+  const std::vector<char> accepted = keep(salient);
+  for(std::size_t s = 0; s < salient.size(); ++s)
+    if(accepted[s])
+      for(std::size_t k = 0; k + 1 < salient[s].size(); ++k) kept.add_segment(salient[s][k], salient[s][k + 1]);
   if(drop_redundant)
     drop_redundant_lines(kept, Valley_tuning::redundant_offset_edges * h, Valley_tuning::redundant_max_length_edges * h);
   std::vector<std::vector<Vec3> > lines;

@@ -85,19 +85,28 @@ inline bool continues_line(const Valley_graph& vg, std::size_t a, const Vec3& w)
   return vg.degree(a) == 0 && (along.squaredNorm() == 0. || std::abs(along.dot(w)) >= cos_cone * along.norm());
 }
 
+// The visit marks of nodes_near(), one per ROI vertex, kept from one call to the next.
+struct Roi_marks
+{
+  std::vector<std::size_t> stamp;
+  std::size_t tag = 0;
+  explicit Roi_marks(const Valley_roi& t) : stamp(t.vertices.size(), 0) {}
+};
+
 // Nodes lying on ROI vertices at most `rings` rings away from the support of node `a`.
 inline std::vector<std::size_t> nodes_near(const Valley_graph& vg, const Valley_roi& t,
                                     const std::vector<std::vector<std::size_t> >& nodes_at,
-                                    std::size_t a, int rings)
+                                    std::size_t a, int rings, Roi_marks& marks)
 {
-  std::vector<std::size_t> front(vg.nodes[a].support.begin(), vg.nodes[a].support.begin() + vg.nodes[a].support_size);
-  std::vector<std::size_t> visited(front), near;
+  std::vector<std::size_t> front(vg.nodes[a].support.begin(), vg.nodes[a].support.begin() + vg.nodes[a].support_size), near;
+  const std::size_t tag = ++marks.tag;
+  for(std::size_t v : front) marks.stamp[t.local[v]] = tag;
   for(int r = 0; r <= rings && !front.empty(); ++r) {
     std::vector<std::size_t> next;
     for(std::size_t v : front) {
       near.insert(near.end(), nodes_at[t.local[v]].begin(), nodes_at[t.local[v]].end());
       for(std::size_t w : t.neighbours(v))
-        if(t.contains(w) && std::find(visited.begin(), visited.end(), w) == visited.end()) { visited.push_back(w); next.push_back(w); }
+        if(t.contains(w) && marks.stamp[t.local[w]] != tag) { marks.stamp[t.local[w]] = tag; next.push_back(w); }
     }
     front.swap(next);
   }
@@ -123,9 +132,10 @@ inline void bridge_gaps(Valley_graph& vg, const Valley_roi& t, double gap, doubl
   struct Candidate { bool to_line; double dist; std::size_t a, b; };
   std::vector<Candidate> cand;
   std::map<std::size_t, std::vector<std::size_t> > near_end;
+  Roi_marks marks(t);
   for(std::size_t a = 0; a < vg.nodes.size(); ++a) {
     if(vg.degree(a) > 1) continue;
-    near_end[a] = nodes_near(vg, t, nodes_at, a, rings);
+    near_end[a] = nodes_near(vg, t, nodes_at, a, rings, marks);
     for(std::size_t b : near_end[a]) {
       const double dist = (vg.nodes[b].point - vg.nodes[a].point).norm();
       if(b == a || vg.has_segment(a, b) || dist == 0. || dist > max_dist) continue;
