@@ -31,7 +31,8 @@ namespace CGAL {
 namespace Feature_lines {
 namespace internal {
 
-// Disc walks per parallel task (the samples of the surface's jump), and chains per task (the filter).
+// Disc walks per parallel task among the samples of the surface's own jump (each chain the filter
+// measures is a task of its own).
 constexpr std::ptrdiff_t contrast_discs_per_task = 32;
 
 // The visit marks of one disc walk at a time, kept from one disc to the next (one per thread).
