@@ -697,7 +697,7 @@ TEST(ValleyLines, ContrastIsThePercentileOfTheJumpsAlongTheLine)
     for(std::size_t k = 0; k < chain.size(); ++k) {
       const std::size_t i = vg.nodes[chain[k]].support[0];
       const Vec3 tangent = vg.nodes[chain[(std::min)(k + 1, chain.size() - 1)]].point - vg.nodes[chain[k > 0 ? k - 1 : 0]].point;
-      jumps.push_back(FL::internal::normal_jump_radians(g, i, w.normal[i].cross(tangent).normalized(), r, w));
+      jumps.push_back(FL::internal::normal_jump_radians(g, w.normal, i, w.normal[i].cross(tangent).normalized(), r, w.marks));
     }
     std::sort(jumps.begin(), jumps.end());
     return std::make_pair(jumps[(std::min)(jumps.size() - 1, jumps.size() * percent / 100)], jumps);
@@ -715,17 +715,17 @@ TEST(ValleyLines, ContrastIsThePercentileOfTheJumpsAlongTheLine)
         if(way == 1) std::reverse(piece.begin(), piece.end());
         const double p = percentile_of(piece).first;
         for(double t : {0., p, std::nextafter(p, 0.), std::nextafter(p, 10.), 10.})
-          EXPECT_EQ(FL::internal::reaches_contrast(g, vg, piece, r, t, w), p >= t) << "threshold " << t << ", piece " << begin << "-" << end;
+          EXPECT_EQ(FL::internal::reaches_contrast(g, vg, piece, r, t, w.normal, w.marks), p >= t) << "threshold " << t << ", piece " << begin << "-" << end;
         ++pieces;
       }
   EXPECT_GT(pieces, 100u);
-  EXPECT_TRUE(FL::internal::reaches_contrast(g, vg, {}, r, 10., w)); // nothing measured: kept
+  EXPECT_TRUE(FL::internal::reaches_contrast(g, vg, {}, r, 10., w.normal, w.marks)); // nothing measured: kept
   // Discs narrower than the faces (the coarse parts of a graded mesh) hold no vertex on either side: the
   // jump cannot be measured, and the line is kept whatever the threshold.
   const double narrow = 1e-3 * g.mean_edge_length * g.scale;
   const std::size_t i = vg.nodes[c.front()].support[0];
-  EXPECT_TRUE(std::isinf(FL::internal::normal_jump_radians(g, i, w.normal[i].cross(Vec3::UnitY()).normalized(), narrow, w)));
-  EXPECT_TRUE(FL::internal::reaches_contrast(g, vg, c, narrow, 10., w));
+  EXPECT_TRUE(std::isinf(FL::internal::normal_jump_radians(g, w.normal, i, w.normal[i].cross(Vec3::UnitY()).normalized(), narrow, w.marks)));
+  EXPECT_TRUE(FL::internal::reaches_contrast(g, vg, c, narrow, 10., w.normal, w.marks));
 }
 
 // The unit of the contrast filter is the surface's own jump: 0 on a plane; on a sphere of radius R the
@@ -820,7 +820,7 @@ TEST(ValleyLines, ShallowLineTestTellsACreaseFromARoundedEdge)
       FL::internal::Disc_walk w(g);
       const double h = g.mean_edge_length * g.scale;
       return FL::internal::concentrates_jump(g, vg, c, FL::internal::Valley_tuning::shallow_line_disc_edges * h,
-                                             FL::internal::Valley_tuning::shallow_line_wide_disc_edges * h, w);
+                                             FL::internal::Valley_tuning::shallow_line_wide_disc_edges * h, w.normal, w.marks);
     };
     EXPECT_TRUE(concentrated(a)) << "crease, noise " << noise;
     EXPECT_FALSE(concentrated(b)) << "rounded edge, noise " << noise;

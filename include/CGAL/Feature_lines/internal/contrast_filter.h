@@ -81,21 +81,21 @@ private:
 // `normal`: the vertex normals of g.
 template <class Geometry, std::size_t N>
 std::array<double, N> normal_jumps_radians(const Geometry& g, const std::vector<Vec3>& normal, std::size_t i,
-                                           const Vec3& across, const std::array<double, N>& radii, Disc_marks& w)
+                                           const Vec3& across, const std::array<double, N>& radii, Disc_marks& m)
 {
   const double r_max = *std::max_element(radii.begin(), radii.end());
   std::array<std::array<Vec3, 2>, N> side;
   for(auto& s : side) s.fill(Vec3::Zero());
-  w.front.assign(1, i);
-  w.stamp[i] = ++w.tag;
-  for(std::size_t k = 0; k < w.front.size(); ++k) {
-    const std::size_t v = w.front[k];
+  m.front.assign(1, i);
+  m.stamp[i] = ++m.tag;
+  for(std::size_t k = 0; k < m.front.size(); ++k) {
+    const std::size_t v = m.front[k];
     const double s = (g.point(v) - g.point(i)).dot(across), d2 = (g.point(v) - g.point(i)).squaredNorm();
     for(std::size_t d = 0; d < N; ++d)
       if(d2 <= radii[d] * radii[d] && std::abs(s) > radii[d] * Valley_tuning::contrast_band_fraction)
         side[d][s > 0] += g.ring_area[v] * normal[v];
     for(int j : stiffness_column(g, v)) // the 1-ring of v, and v itself, stamped already
-      if(w.stamp[j] != w.tag && (g.point(j) - g.point(i)).squaredNorm() <= r_max * r_max) { w.stamp[j] = w.tag; w.front.push_back(std::size_t(j)); }
+      if(m.stamp[j] != m.tag && (g.point(j) - g.point(i)).squaredNorm() <= r_max * r_max) { m.stamp[j] = m.tag; m.front.push_back(std::size_t(j)); }
   }
   std::array<double, N> jump;
   for(std::size_t d = 0; d < N; ++d)
@@ -111,12 +111,6 @@ double normal_jump_radians(const Geometry& g, const std::vector<Vec3>& normal, s
                            double r, Disc_marks& m)
 {
   return normal_jumps_radians<Geometry, 1>(g, normal, i, across, {r}, m)[0];
-}
-
-template <class Geometry>
-double normal_jump_radians(const Geometry& g, std::size_t i, const Vec3& across, double r, Disc_walk& w)
-{
-  return normal_jump_radians(g, w.normal, i, across, r, w.marks);
 }
 
 // The vertex nodes of chain c, each with the unit direction across c there (tangent to the surface;
@@ -154,13 +148,6 @@ bool concentrates_jump(const Geometry& g, const Valley_graph& vg, const std::vec
   return narrow.empty() || median_in_place(narrow) >= Valley_tuning::shallow_line_min_concentration * median_in_place(wide);
 }
 
-template <class Geometry>
-bool concentrates_jump(const Geometry& g, const Valley_graph& vg, const std::vector<std::size_t>& c, double r_small,
-                       double r, Disc_walk& w)
-{
-  return concentrates_jump(g, vg, c, r_small, r, w.normal, w.marks);
-}
-
 // Whether chain c has a contrast of at least `min_radians`: the `contrast_percentile` of the normal jump
 // across it at its vertex nodes (a high quantile: the jump dips at the corners and ends of a true crease)
 // reaches it; true if no jump is measured. The jumps are measured in order along c until enough lie on
@@ -181,13 +168,6 @@ bool reaches_contrast(const Geometry& g, const Valley_graph& vg, const std::vect
     } else if(++reaching >= n - q) return true;
   }
   return true; // not reached: the last jump decides
-}
-
-template <class Geometry>
-bool reaches_contrast(const Geometry& g, const Valley_graph& vg, const std::vector<std::size_t>& c, double r,
-                      double min_radians, Disc_walk& w)
-{
-  return reaches_contrast(g, vg, c, r, min_radians, w.normal, w.marks);
 }
 
 // The samples of the surface's own contrast: the normal jumps of discs of radius r across the first edge of
