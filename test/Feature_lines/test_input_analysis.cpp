@@ -71,18 +71,18 @@ Mesh thin_prism(std::size_t n, double h)
   return test_meshes::to_mesh<Mesh>(s);
 }
 
-// A sheet over [0, 2] x [0, 1], a grid of squares of side 1/n split in two, bent across x: it is flat
-// up to x = 1, then turns by `turn_degrees`, split equally over `bends` grid lines one square apart
-// (1: a crease along one line; more: a fillet tessellated by flat strips), then flat again.
-Mesh bent_sheet(double turn_degrees, std::size_t bends, std::size_t n = 60)
+// A sheet over [0, 2] x [0, 1], a grid of squares of side 1/n split in two, flat but where it turns across
+// x at grid line i by `bends[k].second` degrees (each i = `bends[k].first` in [1, 2n)).
+Mesh sheet_bent_at(const std::vector<std::pair<std::size_t, double> >& bends, std::size_t n = 60)
 {
   test_meshes::Soup s;
   const std::size_t nx = 2 * n, ny = n;
-  const double h = 1. / double(n), step = turn_degrees * CGAL_PI / 180. / double(bends);
+  const double h = 1. / double(n);
   std::vector<std::array<double, 2> > profile(1, {0., 0.}); // (x, z) at each grid line
   double heading = 0.;
   for(std::size_t i = 1; i <= nx; ++i) {
-    if(i > n && i <= n + bends) heading += step;
+    for(const auto& b : bends)
+      if(b.first + 1 == i) heading += b.second * CGAL_PI / 180.;
     profile.push_back({profile.back()[0] + h * std::cos(heading), profile.back()[1] + h * std::sin(heading)});
   }
   for(std::size_t j = 0; j <= ny; ++j)
@@ -94,6 +94,15 @@ Mesh bent_sheet(double turn_degrees, std::size_t bends, std::size_t n = 60)
       s.triangles.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
     }
   return test_meshes::to_mesh<Mesh>(s);
+}
+
+// The sheet above, flat up to x = 1, then turning by `turn_degrees`, split equally over `bends` grid lines
+// one square apart (1: a crease along one line; more: a fillet tessellated by flat strips), then flat again.
+Mesh bent_sheet(double turn_degrees, std::size_t bends, std::size_t n = 60)
+{
+  std::vector<std::pair<std::size_t, double> > lines;
+  for(std::size_t k = 0; k < bends; ++k) lines.emplace_back(n + k, turn_degrees / double(bends));
+  return sheet_bent_at(lines, n);
 }
 
 // The lines of a clean analysis on the input's edges.
@@ -145,6 +154,22 @@ TEST(InputAnalysis, TessellatedFilletIsNoLineEvenWhereItsStripsBendLikeACrease)
   EXPECT_TRUE(clean_lines(bent_sheet(90., 6)).empty());
   // The same turn in one line is a crease.
   EXPECT_EQ(clean_lines(bent_sheet(90., 1)).size(), 1u);
+}
+
+TEST(InputAnalysis, UnevenlyTessellatedFilletIsNoLineWhereItsStripsBendMoreBesideIt)
+{
+  // A 90-degree crease (which puts the histogram's gap above 33 degrees) and a fillet tessellated by four
+  // strips that bend unequally, 16, 33, 33 and 16 degrees: its outer lines bend less than half as much as
+  // the strips beside them, which are no creases, so they share the fillet's turn and none is a line.
+  const Mesh fillet = sheet_bent_at({{30, 90.}, {80, 16.}, {81, 33.}, {82, 33.}, {83, 16.}});
+  EXPECT_GT(analyze(fillet).statistics.crease_angle_degrees, 33.);
+  const auto lines = clean_lines(fillet);
+  ASSERT_EQ(lines.size(), 1u);
+  for(const I::Vec3& p : lines[0]) EXPECT_NEAR(p.x(), 0.5, 1e-9); // the crease at grid line 30
+  // A 16-degree crease beside the 90-degree one (a narrow chamfer) still bends alone: its neighbour is a crease.
+  const Mesh chamfer = sheet_bent_at({{30, 90.}, {31, 16.}});
+  EXPECT_GT(analyze(chamfer).statistics.crease_angle_degrees, 16.);
+  EXPECT_EQ(clean_lines(chamfer).size(), 2u);
 }
 
 TEST(CanyonOnGradedMesh, CoarseFacesScaleTheGradientByTheirAreaRatio)

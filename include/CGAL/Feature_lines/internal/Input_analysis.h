@@ -104,8 +104,8 @@ struct Regime_thresholds
 
   // Clean input also takes the edges below the gap that bend alone (`bends_alone`): of at least
   // `lone_crease_degrees`, with no edge beside them (within `beside_direction_degrees` of their
-  // direction, across a face) bending within a factor `similar_bend_ratio` of their angle, as the
-  // parallel edges of a tessellated fillet do.
+  // direction, across a face) bending within a factor `similar_bend_ratio` of their angle, or more while
+  // below the crease angle, as the parallel edges of a tessellated fillet do.
   double lone_crease_degrees = 12.;
   double beside_direction_degrees = 30.;
   double similar_bend_ratio = 2.;

@@ -62,9 +62,12 @@ inline Input_edge_samples input_edges_in_canyon(const Refined_surface& fine, con
 /// Whether edge (i, j) of `input`, of dihedral angle `angle` (radians), bends alone: no edge beside it,
 /// one of a face around i or j that touches neither and runs within `th.beside_direction_degrees` of
 /// it, bends by an angle within a factor `th.similar_bend_ratio` of `angle`, as the parallel edges of a
-/// tessellated fillet or cylinder do. A crease between flat or gently curved faces bends alone.
+/// tessellated fillet or cylinder do, or by more while being no crease itself (below `crease_angle`), as
+/// the strips of a fillet tessellated unevenly do. A crease between flat or gently curved faces bends
+/// alone, and so does one beside another crease (a narrow chamfer).
 template <class InputGeometry>
-bool bends_alone(const InputGeometry& input, std::size_t i, std::size_t j, double angle, const Regime_thresholds& th)
+bool bends_alone(const InputGeometry& input, std::size_t i, std::size_t j, double angle, double crease_angle,
+                 const Regime_thresholds& th)
 {
   const Vec3 direction = (input.input_points[j] - input.input_points[i]).normalized();
   const double beside_cosine = std::cos(th.beside_direction_degrees * CGAL_PI / 180.);
@@ -77,7 +80,8 @@ bool bends_alone(const InputGeometry& input, std::size_t i, std::size_t j, doubl
         const Vec3 e = input.input_points[q] - input.input_points[p];
         if(std::abs(e.dot(direction)) < beside_cosine * e.norm()) continue;
         const double beside = edge_dihedral_angle(input, p, q);
-        if(beside * th.similar_bend_ratio >= angle && beside <= th.similar_bend_ratio * angle) return false;
+        if(beside * th.similar_bend_ratio >= angle && (beside <= th.similar_bend_ratio * angle || beside < crease_angle))
+          return false;
       }
     }
   return true;
@@ -105,7 +109,8 @@ std::vector<std::vector<Vec3> > input_edge_lines(const InputGeometry& input, con
     const std::size_t i = std::size_t(e.first.first), j = std::size_t(e.first.second);
     const double angle = edge_dihedral_angle(input, i, j);
     const bool crease = angle >= a.crease_angle_radians ||
-                        (a.lone_crease_radians > 0 && angle >= a.lone_crease_radians && bends_alone(input, i, j, angle, th));
+                        (a.lone_crease_radians > 0 && angle >= a.lone_crease_radians &&
+                         bends_alone(input, i, j, angle, a.crease_angle_radians, th));
     if(crease && (a.min_fold <= 0 || edge_fold(input, i, j) >= a.min_fold))
       vg.add_segment(node(e.first.first), node(e.first.second));
   }
