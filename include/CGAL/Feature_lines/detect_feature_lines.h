@@ -71,7 +71,8 @@ namespace Feature_lines {
  *     only run beside: there the lines are chains of input edges with a dihedral angle of at least this many degrees
  *     (and, under noise, in the canyon of z; see the user manual, "Architecture"). A negative value chooses it: on
  *     clean input the gap of the histogram of the input's dihedral angles, together with the edges of at least 12°
- *     that bend alone (no edge beside them bending alike, as the strips of a tessellated fillet do); on noisy coarse
+ *     that bend alone (no edge beside them bending alike, or more without being a crease, as the strips of a
+ *     tessellated fillet do); on noisy coarse
  *     meshes of well-shaped triangles 1.5 times the noise floor (the median dihedral angle), between 30° and 60°,
  *     where a tenth of the edges or more bend by less than half of it (noise, not a polyhedron of creases); else
  *     30°. T(C)
