@@ -15,6 +15,8 @@
 
 #include <memory>
 #include <random>
+#include <utility>
+#include <vector>
 
 #include "test_meshes.h"
 
@@ -54,6 +56,22 @@ struct Counting_solver : Direct_solver
   }
 };
 
+// A direct solver that can be told whether the systems are symmetric, as the default one can. Its
+// copies log, for each matrix factored, whether it was declared symmetric and whether it is.
+struct Symmetry_logging_solver : Direct_solver
+{
+  std::shared_ptr<std::vector<std::pair<bool, bool> > > log = std::make_shared<std::vector<std::pair<bool, bool> > >();
+  bool symmetric = true;
+  void set_symmetric(bool s) { symmetric = s; }
+  bool factor(const Matrix& A, NT& D)
+  {
+    const Eigen::SparseMatrix<double>& a = A.eigen_object();
+    const Eigen::SparseMatrix<double> transposed = a.transpose();
+    log->emplace_back(symmetric, (a - transposed).norm() <= 1e-15 * a.norm());
+    return Direct_solver::factor(A, D);
+  }
+};
+
 } // namespace
 
 TEST(Canyon, ConstantMeasureIsAFixedPoint)
@@ -73,12 +91,15 @@ TEST(Canyon, ConstantMeasureIsAFixedPoint)
 
 // (3.8) and (3.9), evaluated vertex by vertex with the operators (3.5) and (3.6), multiplied by Δt,
 // for `steps` steps from u0, to `tolerance`.
+template <class SmoothingSolver = Direct_solver>
 void expect_steps_satisfy_the_discrete_equations(const Mesh& m, Mesh::Property_map<V, double> u0, int steps,
-                                                 double tolerance = 1e-8)
+                                                 double tolerance = 1e-8,
+                                                 const SmoothingSolver& smoothing_solver = SmoothingSolver())
 {
   const double alpha = 0.2, beta = 0.5, gamma = 0.5, eps = 0.5, dt = 0.01;
-  FL::Canyon_function_stepper<Mesh, Direct_solver, Direct_solver> stepper(
-      m, u0, FL::parameters::alpha(alpha).beta(beta).gamma(gamma).epsilon(eps).time_step(dt));
+  FL::Canyon_function_stepper<Mesh, SmoothingSolver, Direct_solver> stepper(
+      m, u0, FL::parameters::alpha(alpha).beta(beta).gamma(gamma).epsilon(eps).time_step(dt)
+                 .smoothing_solver(smoothing_solver));
   const auto& g = stepper.geometry();
   const Eigen::VectorXd c = stepper.solver().measure().col(0);
   for(int it = 0; it < steps; ++it) {
@@ -109,6 +130,20 @@ TEST(Canyon, EachStepSatisfiesTheDiscreteEquations)
   auto u0 = scalar_map(m, "v:u0");
   for(V v : m.vertices()) u0[v] = std::sin(4 * m.point(v).x()) + (m.point(v).z() > 0 ? 1. : 0.);
   expect_steps_satisfy_the_discrete_equations(m, u0, 4);
+}
+
+// z starts at 1, so that the first u-system (3.10), times the vertex areas, is symmetric: a solver that
+// can be told so is told so for it, and the solution still satisfies (3.8); the next systems have the
+// coupling term and are declared non-symmetric.
+TEST(Canyon, FirstSmoothingSystemIsSymmetricAndSolvesTheDiscreteEquations)
+{
+  Mesh m = test_meshes::to_mesh<Mesh>(test_meshes::torus(30, 14));
+  auto u0 = scalar_map(m, "v:u0");
+  for(V v : m.vertices()) u0[v] = std::sin(4 * m.point(v).x()) + (m.point(v).z() > 0 ? 1. : 0.);
+  Symmetry_logging_solver solver;
+  expect_steps_satisfy_the_discrete_equations(m, u0, 3, 1e-8, solver);
+  const std::vector<std::pair<bool, bool> > expected = {{true, true}, {false, false}, {false, false}};
+  EXPECT_EQ(*solver.log, expected); // (declared symmetric, is symmetric) for each u-system
 }
 
 // A vertex of valence above 65534 has a matrix row too long for the 16-bit offsets of the assembly,

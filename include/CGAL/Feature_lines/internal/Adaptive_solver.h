@@ -61,7 +61,7 @@ private:
  * \ingroup PkgFeatureLinesCanyon
  * \brief The default solver of both systems, a model of `SparseLinearAlgebraWithFactorTraits_d`.
  *
- * It solves with conjugate gradients (symmetric systems) or BiCGSTAB (the paper's u-system),
+ * It solves with conjugate gradients (symmetric systems) or BiCGSTAB (the paper's u-system after its first),
  * preconditioned by the diagonal and started from the previous solution, to a relative residual
  * of `tolerance()` (default \f$10^{-5}\f$); several right-hand sides share each pass over the
  * matrix (`solve_columns()`), and the loops run in parallel with TBB, with results that do not
@@ -87,7 +87,12 @@ public:
   Adaptive_sparse_solver() : state_(std::make_shared<State>()) {}
 
   /// declares the systems to come symmetric (default) or not.
-  void set_symmetric(bool symmetric) { state_->symmetric = symmetric; }
+  void set_symmetric(bool symmetric)
+  {
+    State& s = *state_;
+    if(symmetric != s.symmetric) s.ilu.preconditioner().refresh(); // factors of the other kind of system: stale
+    s.symmetric = symmetric;
+  }
   bool is_symmetric() const { return state_->symmetric; }
   /// true once the solver has switched to a factorization (incomplete or complete).
   bool uses_factorization() const { return state_->mode != JACOBI; }
@@ -210,11 +215,13 @@ private:
       if(s.ilu.info() == Eigen::Success) return true;
       s.mode = DIRECT;
     }
-    if(s.analysed_nonzeros != s.matrix->nonZeros() || s.analysed_size != s.matrix->rows()) {
+    if(s.analysed_nonzeros != s.matrix->nonZeros() || s.analysed_size != s.matrix->rows() ||
+       s.analysed_symmetric != s.symmetric) {
       if(s.symmetric) s.ldlt.analyzePattern(*s.matrix);
       else s.lu.analyzePattern(*s.matrix);
       s.analysed_nonzeros = s.matrix->nonZeros();
       s.analysed_size = s.matrix->rows();
+      s.analysed_symmetric = s.symmetric;
     }
     if(s.symmetric) {
       s.ldlt.factorize(*s.matrix);
@@ -236,6 +243,7 @@ private:
     const EigenType* matrix = nullptr; // the matrix to factorize: the caller's, or `copy`
     EigenType copy;
     Eigen::Index analysed_nonzeros = -1, analysed_size = -1, ilu_analysed_nonzeros = -1, ilu_analysed_size = -1;
+    bool analysed_symmetric = true; // the kind of factorization (LDLT or LU) the analysis is for
     internal::Csr_matrix csr;
     internal::Block_krylov krylov;
     Eigen::SimplicialLDLT<EigenType> ldlt;

@@ -22,6 +22,7 @@
 #include <cstdint>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -83,6 +84,13 @@ std::vector<double> coarse_face_gradient_factors(const Geometry& g)
   return factor;
 }
 
+/// Solvers that can be told whether the system is symmetric (`Adaptive_sparse_solver::set_symmetric()`).
+template <class Solver, class = void>
+struct Can_declare_symmetry : std::false_type {};
+template <class Solver>
+struct Can_declare_symmetry<Solver, std::void_t<decltype(std::declval<Solver&>().set_symmetric(true))> >
+  : std::true_type {};
+
 /// Seconds spent in each part of the iterations so far (for the performance benchmark).
 struct Step_timings
 {
@@ -115,8 +123,8 @@ public:
     if(p_.discretization == Smoothing_discretization::PAPER && u_system_.stores_lower_triangle_only())
       throw std::invalid_argument("CGAL::Feature_lines: the paper's u-system (3.10) is not symmetric; "
                                   "its solver must not be a symmetric-only solver");
-    declare_symmetry(u_system_.solver(), p_.discretization == Smoothing_discretization::SYMMETRIC, 0);
-    declare_symmetry(z_system_.solver(), true, 0);
+    declare_symmetry(u_system_.solver(), p_.discretization == Smoothing_discretization::SYMMETRIC);
+    declare_symmetry(z_system_.solver(), true);
     share_work_vectors(u_system_.solver(), z_system_.solver(), 0); // the systems are solved one after the other
     cache_face_positions();
     if(p_.discretization == Smoothing_discretization::SYMMETRIC) {
@@ -214,11 +222,11 @@ private:
     });
   }
 
-  template <class Solver> // solvers that can be told whether the system is symmetric
-  static auto declare_symmetry(Solver& s, bool symmetric, int) -> decltype(s.set_symmetric(symmetric), void())
-  { s.set_symmetric(symmetric); }
   template <class Solver>
-  static void declare_symmetry(Solver&, bool, long) {}
+  static void declare_symmetry(Solver& s, bool symmetric)
+  {
+    if constexpr(Can_declare_symmetry<Solver>::value) s.set_symmetric(symmetric);
+  }
 
   template <class A, class B> // solvers that can share their work vectors (such as the two default ones)
   static auto share_work_vectors(A& a, B& b, int) -> decltype(a.share_work_vectors_with(b), void())
@@ -263,20 +271,49 @@ private:
   void solve_u()
   {
     auto start = Clock::now();
-    assemble_u(u_system_.values());
+    const bool first_symmetric = first_u_system_is_symmetric();
+    if(first_symmetric) {
+      assemble_first_u(u_system_.values());
+      declare_symmetry(u_system_.solver(), true);
+    } else {
+      assemble_u(u_system_.values());
+    }
     timings_.u_assembly += seconds_since(start);
     start = Clock::now();
     start_from_extrapolation(u_, u_prev_);
-    // The right-hand side u^n + γΔt u0 (times A_M in SYMMETRIC) is evaluated where the solver reads
-    // it, u^n being in u_prev_ now: not stored, an n x k array less.
+    // The right-hand side u^n + γΔt u0 (times A_M in SYMMETRIC and in the first system) is evaluated
+    // where the solver reads it, u^n being in u_prev_ now: not stored, an n x k array less.
     const double gt = p_.gamma * p_.time_step;
-    const bool lumped_mass = p_.discretization == Smoothing_discretization::SYMMETRIC;
+    const bool lumped_mass = first_symmetric || p_.discretization == Smoothing_discretization::SYMMETRIC;
     u_system_.solve(Eigen::MatrixXd::NullaryExpr(u_.rows(), u_.cols(), [this, gt, lumped_mass](Eigen::Index i, Eigen::Index c) {
       const double b = u_prev_(i, c) + gt * u0_(i, c);
       const double m = g_.mixed_area[std::size_t(i)];
       return lumped_mass && m > 0 ? b * m : b;
     }), u_);
+    if(first_symmetric) declare_symmetry(u_system_.solver(), false);
     timings_.u_solve += seconds_since(start);
+  }
+
+  // z starts at 1, so that the first system (3.10) has no coupling term and its rows times A_M make the
+  // symmetric positive definite A_M (1 + γΔt) + βΔt K, the same solution: a solver that can be told so
+  // then takes conjugate gradients (one product per iteration, against BiCGSTAB's two). Every vertex
+  // needs an area for it (a vertex without one keeps the identity row of (3.10)).
+  bool first_u_system_is_symmetric() const
+  {
+    return iterations_ == 0 && p_.discretization == Smoothing_discretization::PAPER &&
+           Can_declare_symmetry<USolver>::value &&
+           std::all_of(g_.mixed_area.begin(), g_.mixed_area.end(), [](double m) { return m > 0; });
+  }
+
+  // The first system of (3.10) times A_M (see `first_u_system_is_symmetric()`), into A.
+  void assemble_first_u(double* A) const
+  {
+    const double bt = p_.beta * p_.time_step, gt = p_.gamma * p_.time_step;
+    const Sparse_matrix& K = g_.stiffness;
+    parallel_for_each_index(z_.size(), [&](std::ptrdiff_t i) {
+      for(Eigen::Index k = K.outerIndexPtr()[i]; k < K.outerIndexPtr()[i + 1]; ++k) A[k] = bt * K.valuePtr()[k];
+      A[u_system_.diagonal_position(i)] += g_.mixed_area[std::size_t(i)] * (1. + gt);
+    });
   }
 
   // The matrix of (3.10) with the current z, into A.
