@@ -202,6 +202,27 @@ TEST(Canyon, AdaptiveSolverFallsBackToAFactorizationWhenKrylovStalls)
   EXPECT_LT((adaptive.solver().canyon() - direct.solver().canyon()).cwiseAbs().maxCoeff(), 1e-6);
 }
 
+// Copies of one solver serve both systems and share their state: each system tells it its symmetry
+// before its solve, so that the complete factorization of the non-symmetric u-systems is an LU, not an
+// LDLT of their lower triangle.
+TEST(Canyon, OneAdaptiveSolverForBothSystemsFactorizesEachAsItIs)
+{
+  Mesh m = test_meshes::to_mesh<Mesh>(test_meshes::icosphere(3));
+  auto u0 = step_measure(m);
+  FL::Adaptive_sparse_solver shared;
+  shared.set_max_krylov_iterations(1); // the complete factorization from the first solve on
+  shared.set_tolerance(1e-14);
+  auto np = FL::parameters::measure_scale(14.).beta(50.);
+  FL::Canyon_function_stepper<Mesh, FL::Adaptive_sparse_solver, FL::Adaptive_sparse_solver> one(
+      m, u0, np.sparse_linear_solver(shared));
+  FL::Canyon_function_stepper<Mesh, Direct_solver, Direct_solver> direct(m, u0, np);
+  for(int i = 0; i < 5; ++i) { one.step(); direct.step(); }
+  EXPECT_TRUE(shared.uses_direct_solver());
+  const double u_max = direct.solver().smoothed().cwiseAbs().maxCoeff();
+  EXPECT_LT((one.solver().smoothed() - direct.solver().smoothed()).cwiseAbs().maxCoeff(), 1e-8 * u_max);
+  EXPECT_LT((one.solver().canyon() - direct.solver().canyon()).cwiseAbs().maxCoeff(), 1e-6);
+}
+
 // The n x n tridiagonal matrix with `diagonal` on its diagonal and -1 beside it: a path graph's
 // Laplacian shifted by diagonal - 2.
 Eigen::SparseMatrix<double> shifted_path_laplacian(int n, double diagonal)

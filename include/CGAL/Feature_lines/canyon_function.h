@@ -284,7 +284,8 @@ private:
  *   \cgalParamNBegin{edge_length_unit} \cgalParamDescription{the mean edge length the mesh is scaled to before iterating; 0 keeps the input units}
  *     \cgalParamType{double >= 0} \cgalParamDefault{`default_edge_length_unit` (0.07)} \cgalParamNEnd
  *   \cgalParamNBegin{sparse_linear_solver} \cgalParamDescription{solver used for both systems unless the next two are given;
- *     it must handle the non-symmetric u-system of the PAPER discretization}
+ *     it must handle the non-symmetric u-system of the PAPER discretization (copies of `Adaptive_sparse_solver`
+ *     are told the symmetry of each system before its solve)}
  *     \cgalParamType{a model of `SparseLinearAlgebraWithFactorTraits_d`} \cgalParamDefault{see below} \cgalParamNEnd
  *   \cgalParamNBegin{smoothing_solver} \cgalParamDescription{solver of the u-system} \cgalParamDefault{`Default_smoothing_solver`} \cgalParamNEnd
  *   \cgalParamNBegin{canyon_solver} \cgalParamDescription{solver of the z-system} \cgalParamDefault{`Default_canyon_solver`} \cgalParamNEnd

@@ -123,8 +123,6 @@ public:
     if(p_.discretization == Smoothing_discretization::PAPER && u_system_.stores_lower_triangle_only())
       throw std::invalid_argument("CGAL::Feature_lines: the paper's u-system (3.10) is not symmetric; "
                                   "its solver must not be a symmetric-only solver");
-    declare_symmetry(u_system_.solver(), p_.discretization == Smoothing_discretization::SYMMETRIC);
-    declare_symmetry(z_system_.solver(), true);
     share_work_vectors(u_system_.solver(), z_system_.solver(), 0); // the systems are solved one after the other
     cache_face_positions();
     if(p_.discretization == Smoothing_discretization::SYMMETRIC) {
@@ -272,12 +270,10 @@ private:
   {
     auto start = Clock::now();
     const bool first_symmetric = first_u_system_is_symmetric();
-    if(first_symmetric) {
-      assemble_first_u(u_system_.values());
-      declare_symmetry(u_system_.solver(), true);
-    } else {
-      assemble_u(u_system_.values());
-    }
+    if(first_symmetric) assemble_first_u(u_system_.values());
+    else assemble_u(u_system_.values());
+    // Told before each solve: copies of one solver given for both systems share what they are told.
+    declare_symmetry(u_system_.solver(), first_symmetric || p_.discretization == Smoothing_discretization::SYMMETRIC);
     timings_.u_assembly += seconds_since(start);
     start = Clock::now();
     start_from_extrapolation(u_, u_prev_);
@@ -290,7 +286,6 @@ private:
       const double m = g_.mixed_area[std::size_t(i)];
       return lumped_mass && m > 0 ? b * m : b;
     }), u_);
-    if(first_symmetric) declare_symmetry(u_system_.solver(), false);
     timings_.u_solve += seconds_since(start);
   }
 
@@ -392,6 +387,7 @@ private:
     timings_.z_assembly += seconds_since(start);
     start = Clock::now();
     start_from_extrapolation(z_storage_, z_prev_);
+    declare_symmetry(z_system_.solver(), true);
     const double at = p_.alpha * p_.time_step;
     z_system_.solve(Eigen::MatrixXd::NullaryExpr(z_.size(), 1, [this, at](Eigen::Index i, Eigen::Index) { // z^n is in z_prev_
       const double m = g_.mixed_area[std::size_t(i)];
