@@ -303,11 +303,19 @@ private:
   // The first system of (3.10) times A_M (see `first_u_system_is_symmetric()`), into A.
   void assemble_first_u(double* A) const
   {
-    const double bt = p_.beta * p_.time_step, gt = p_.gamma * p_.time_step;
+    const double gt = p_.gamma * p_.time_step;
+    assemble_scaled_stiffness(A, p_.beta * p_.time_step, u_system_,
+                              [&](std::size_t i) { return g_.mixed_area[i] * (1. + gt); });
+  }
+
+  // c K plus `diagonal(i)` on each diagonal entry, into A laid out as `system`'s values (a gather by rows).
+  template <class System, class Diagonal>
+  void assemble_scaled_stiffness(double* A, double c, const System& system, const Diagonal& diagonal) const
+  {
     const Sparse_matrix& K = g_.stiffness;
     parallel_for_each_index(z_.size(), [&](std::ptrdiff_t i) {
-      for(Eigen::Index k = K.outerIndexPtr()[i]; k < K.outerIndexPtr()[i + 1]; ++k) A[k] = bt * K.valuePtr()[k];
-      A[u_system_.diagonal_position(i)] += g_.mixed_area[std::size_t(i)] * (1. + gt);
+      for(Eigen::Index k = K.outerIndexPtr()[i]; k < K.outerIndexPtr()[i + 1]; ++k) A[k] = c * K.valuePtr()[k];
+      A[system.diagonal_position(i)] += diagonal(std::size_t(i));
     });
   }
 
@@ -400,15 +408,11 @@ private:
   void assemble_z(double* A) const
   {
     const double at = p_.alpha * p_.time_step, bt = p_.beta * p_.time_step;
-    const Sparse_matrix& K = g_.stiffness;
-    parallel_for_each_index(z_.size(), [&](std::ptrdiff_t i) {
-      for(Eigen::Index k = K.outerIndexPtr()[i]; k < K.outerIndexPtr()[i + 1]; ++k)
-        A[k] = p_.epsilon * at * K.valuePtr()[k];
-      const double m = g_.mixed_area[std::size_t(i)];
+    assemble_scaled_stiffness(A, p_.epsilon * at, z_system_, [&](std::size_t i) {
+      const double m = g_.mixed_area[i];
       const double w = m > 0 ? m : 1.; // a vertex without area keeps the unscaled row of (3.11)
-      const double f = gradient_factor_.empty() ? 1. : gradient_factor_[std::size_t(i)];
-      A[z_system_.diagonal_position(i)] +=
-          w * (1. + at / p_.epsilon + (m > 0 ? bt * f * squared_gradient_norm(std::size_t(i), u_) : 0.));
+      const double f = gradient_factor_.empty() ? 1. : gradient_factor_[i];
+      return w * (1. + at / p_.epsilon + (m > 0 ? bt * f * squared_gradient_norm(i, u_) : 0.));
     });
   }
 
