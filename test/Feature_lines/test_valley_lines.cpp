@@ -732,7 +732,8 @@ TEST(ValleyLines, ContrastIsThePercentileOfTheJumpsAlongTheLine)
 // angle between the mean normals of two half-discs, 2 atan(x / R) for the centroid distance x of a
 // half-disc of radius r without its band; under noise, far below the median dihedral angle (the discs
 // average the noise out) and growing with it. The filter's minimum is k x `contrast_surface_jumps` times it,
-// at most 45°, and k times the noise floor where no disc can be measured.
+// and k times the noise floor where no disc can be measured, at most 45° (or 1.2 noise floors under heavy
+// noise, at most 60°).
 TEST(ValleyLines, ContrastUnitIsTheSurfacesOwnJump)
 {
   const auto radius = [](const FL::internal::Discrete_geometry<Mesh>& g) {
@@ -764,12 +765,21 @@ TEST(ValleyLines, ContrastUnitIsTheSurfacesOwnJump)
 
   const double floor = FL::internal::median_dihedral_angle(gn), degree = M_PI / 180.;
   const double units = FL::internal::Valley_tuning::contrast_surface_jumps;
-  EXPECT_NEAR(min_contrast_radians(gn, 1., floor, radius(gn)), (std::min)(45. * degree, units * jn), 1e-12);
-  EXPECT_NEAR(min_contrast_radians(gn, 2., floor, radius(gn)), (std::min)(45. * degree, 2. * units * jn), 1e-12);
+  const double cap = FL::internal::max_contrast_cap_radians(floor);
+  EXPECT_NEAR(min_contrast_radians(gn, 1., floor, radius(gn)), (std::min)(cap, units * jn), 1e-12);
+  EXPECT_NEAR(min_contrast_radians(gn, 2., floor, radius(gn)), (std::min)(cap, 2. * units * jn), 1e-12);
   const double narrow = 1e-3 * radius(gn); // no vertex on either side: nothing measured
   EXPECT_EQ(surface_normal_jump(gn, narrow), 0.);
-  EXPECT_NEAR(min_contrast_radians(gn, 1., floor, narrow), (std::min)(45. * degree, floor), 1e-12);
+  EXPECT_NEAR(min_contrast_radians(gn, 1., floor, narrow), (std::min)(cap, floor), 1e-12);
   EXPECT_EQ(min_contrast_radians(gp, 1., FL::internal::median_dihedral_angle(gp), radius(gp)), 0.); // clean
+
+  // The cap: 45° up to a noise floor of 37.5°, then 1.2 times the floor, at most 60° (from 50° on).
+  ASSERT_GT(1e3 * units * jn, 60. * degree); // k = 1000: the cap decides
+  EXPECT_NEAR(min_contrast_radians(gn, 1e3, 20. * degree, radius(gn)), 45. * degree, 1e-12);
+  EXPECT_NEAR(min_contrast_radians(gn, 1e3, 37. * degree, radius(gn)), 45. * degree, 1e-12);
+  EXPECT_NEAR(min_contrast_radians(gn, 1e3, 45. * degree, radius(gn)), 54. * degree, 1e-12);
+  EXPECT_NEAR(min_contrast_radians(gn, 1e3, 50. * degree, radius(gn)), 60. * degree, 1e-12);
+  EXPECT_NEAR(min_contrast_radians(gn, 1e3, 75. * degree, radius(gn)), 60. * degree, 1e-12);
 }
 
 // Where creases are dense (90° creases 10 grid steps apart, so that most discs of 4 steps see one), the

@@ -81,7 +81,8 @@ Valley_options valley_options_from_parameters(const NP& np, double default_contr
  * quartile where that is less (the median a Rayleigh-distributed noise would give: where creases are dense,
  * as on prisms and gears, the discs near them raise the median); k × the median dihedral angle
  * where no disc can be measured), when the median dihedral angle of the mesh's edges, the noise floor, is
- * at least 10° (on a clean mesh there is no filter). With `spur_length` > 0, lines of at most 20 mean edge lengths whose
+ * at least 10° (on a clean mesh there is no filter). Under noise floors above 37.5° the 45° is 1.2 times the
+ * noise floor instead, at most 60°: there the valley lines of the noise reach jumps of 45°. With `spur_length` > 0, lines of at most 20 mean edge lengths whose
  * every point lies within 2 of another line are dropped as well, shortest first (under noise, short
  * branches and small loops beside the line of a crease cut it at their junctions), and the lines they
  * touched continue through those junctions. The paper's literal procedure is

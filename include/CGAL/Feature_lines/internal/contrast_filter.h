@@ -209,10 +209,20 @@ double surface_normal_jump(const Geometry& g, double r, Disc_walk& w)
   return (std::min)(median_in_place(jumps), Valley_tuning::rayleigh_median_per_lower_quartile * lower_quartile);
 }
 
+// The contrast that keeps a line whatever the noise, in radians: `max_contrast_degrees`, or under heavy
+// noise `heavy_noise_contrast_floors` times the noise floor, at most `heavy_noise_max_contrast_degrees`.
+inline double max_contrast_cap_radians(double noise_floor_radians)
+{
+  constexpr double degree = CGAL_PI / 180.;
+  return (std::max)(Valley_tuning::max_contrast_degrees * degree,
+                    (std::min)(Valley_tuning::heavy_noise_max_contrast_degrees * degree,
+                               Valley_tuning::heavy_noise_contrast_floors * noise_floor_radians));
+}
+
 // The least normal jump a line needs to be kept, in radians: k = `contrast_threshold` times
 // `contrast_surface_jumps` times the surface's own contrast with discs of radius r (k times the noise
-// floor where that cannot be measured), at most `max_contrast_degrees` (a crease that sharp is kept
-// whatever the noise); 0, no filter, where k is 0 or the noise floor is below
+// floor where that cannot be measured), at most `max_contrast_cap_radians()` (a crease that sharp is
+// kept whatever the noise); 0, no filter, where k is 0 or the noise floor is below
 // `contrast_noise_floor_degrees` (a clean mesh: its weak lines are real). `noise_floor_radians` < 0:
 // the median dihedral angle of g. `w`: prepared here if the jump is measured.
 template <class Geometry>
@@ -223,7 +233,7 @@ double min_contrast_radians(const Geometry& g, double contrast_threshold, double
   if(!(floor_radians >= Valley_tuning::contrast_noise_floor_degrees * CGAL_PI / 180.)) return 0.;
   const double surface = surface_normal_jump(g, r, w);
   const double unit = surface > 0 ? Valley_tuning::contrast_surface_jumps * surface : floor_radians;
-  return (std::min)(Valley_tuning::max_contrast_degrees * CGAL_PI / 180., contrast_threshold * unit);
+  return (std::min)(max_contrast_cap_radians(floor_radians), contrast_threshold * unit);
 }
 
 // Whether chains of `vg` pass the contrast filter (every chain does where its minimum,

@@ -88,8 +88,12 @@ struct Valley_tuning
   // The median of a Rayleigh distribution over its lower quartile, sqrt(ln 2 / ln(4/3)): the surface's own
   // contrast is estimated from the lower quartile of the samples, which the creases do not reach.
   static constexpr double rayleigh_median_per_lower_quartile = 1.5522;
-  // A line whose normal jump reaches this is kept, whatever the noise.
+  // A line whose normal jump reaches this is kept, whatever the noise...
   static constexpr double max_contrast_degrees = 45.;
+  // ...unless the noise floor times this factor is higher, up to `heavy_noise_max_contrast_degrees`: where
+  // the median edge bends by 40° and more, the valley lines of the noise itself reach jumps of 45°.
+  static constexpr double heavy_noise_contrast_floors = 1.2;
+  static constexpr double heavy_noise_max_contrast_degrees = 60.;
   // Regime rule: the filter acts only where the noise floor (median dihedral angle) reaches this;
   // below it the mesh is clean and its weak lines are real.
   static constexpr double contrast_noise_floor_degrees = 10.;
