@@ -82,7 +82,7 @@ struct Regime_thresholds
   // canyons along creases of 15–40° that the noise of the normals hides. With two or more subdivisions the
   // noise spans several refined edges, and a stronger β turns it into canyons as well.
   double heavy_noise_floor_degrees = 35.;
-  double heavy_noise_refined_beta_factor = 5.;
+  double heavy_noise_refined_beta_factor = 7.;
 
   // Clean input (`looks_clean`): a median dihedral angle below `clean_noise_floor_degrees`, or at least
   // `clean_flat_share` of the interior edges below `flat_edge_degrees`, or less than
